@@ -231,6 +231,8 @@ static PetscErrorCode WriteHDF5Header(Sabot s, PetscViewer v)
   PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "dim", PETSC_INT, &dim));
   PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "geometry", PETSC_STRING, SabotGeometries[s->geometry]));
   PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "materials", PETSC_STRING, mats.c_str()));
+  /* the -sabot_track material, so that pictures know the penetrator without being told */
+  if (s->track >= 0) PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "track", PETSC_STRING, s->mat[s->track].name.c_str()));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
