@@ -8,6 +8,7 @@
 #include <sabot/eos.h>
 #include <sabot/strength.h>
 #include <sabot/failure.h>
+#include <sabot/checkpoint.h>
 #include <vector>
 #include <string>
 #include <array>
@@ -166,6 +167,7 @@ struct _p_Sabot {
   FILE       *history = NULL;
   SabotHistoryState hist;
   SabotSlide  slide;
+  SabotCheckpoint ckpt; /* checkpoint and restart (io/checkpoint.cpp) */
   /* penetrator tracking */
   char      track_name[64] = "";
   PetscInt  track = -1;

@@ -107,6 +107,7 @@ PetscErrorCode SabotSetFromOptions(Sabot s)
   PetscCall(PetscOptionsReal("-sabot_track_exit", "Position of the target's back face along the flight direction, m: the run stops when the penetrator's tail has passed it (perforation)", "Sabot", s->track_exit, &s->track_exit, NULL));
   PetscCall(PetscOptionsReal("-sabot_stop_when_at_rest", "Stop when the tracked penetrator's velocity along its flight direction falls below this, m/s (after it has reached the target surface)", "Sabot", s->stop_velocity, &s->stop_velocity, NULL));
   PetscCall(PetscOptionsBool("-sabot_allow_unused", "Warn instead of stopping when an option is never used", "Sabot", s->allow_unused, &s->allow_unused, NULL));
+  PetscCall(SabotCheckpointOptions(PetscOptionsObject, s));
   PetscOptionsEnd();
 
   PetscCheck(s->geometry != SABOT_GEOM_AXISYMMETRIC || s->dim == 2, s->comm, PETSC_ERR_USER_INPUT, "-sabot_geometry axisymmetric needs -sabot_dim 2 (got %" PetscInt_FMT ")", s->dim);
@@ -257,6 +258,7 @@ PetscErrorCode SabotSetUp(Sabot s)
   PetscCall(SabotSlideSetUp(s));
   PetscCall(SabotInitialize(s));
   if (s->strength) PetscCall(SabotStressUpdate(s)); /* shear moduli for the first time step (no strain yet) */
+  PetscCall(SabotCheckpointSetUp(s)); /* -sabot_restart replaces the initial state */
   PetscCall(CheckUnusedOptions(s));
   PetscCall(SabotOutputSetUp(s));
   s->setup_called = PETSC_TRUE;
@@ -307,6 +309,9 @@ PetscErrorCode SabotSolve(Sabot s)
       }
     }
     if (s->view_spec[0] && (s->view_interval <= 0 || s->time >= s->next_view * (1 - 1e-12))) PetscCall(SabotOutputWrite(s, PETSC_FALSE));
+    PetscBool stop;
+    PetscCall(SabotCheckpointStep(s, &stop));
+    if (stop) PetscFunctionReturn(PETSC_SUCCESS); /* SIGTERM: the checkpoint is the run's result */
   }
   if (s->step % s->history_interval != 0) PetscCall(SabotHistoryWrite(s));
   if (s->track >= 0) {
@@ -315,6 +320,7 @@ PetscErrorCode SabotSolve(Sabot s)
     PetscCall(PetscPrintf(s->comm, "sabot: penetrator %s: depth of penetration %.6g m (nose at %.6g m along the flight direction), velocity %.6g m/s, mass %.6g kg, length %.6g m\n", s->track_name, (double)(nose - s->track_surface), (double)nose, (double)vel, (double)mass, (double)(nose - tail)));
   }
   PetscCall(SabotOutputWrite(s, PETSC_TRUE));
+  PetscCall(SabotCheckpointFinal(s));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
