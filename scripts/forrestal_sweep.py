@@ -4,7 +4,7 @@ runs options/problems/forrestal_rod.opts at each impact velocity with friction m
 velocities with mu = 0, collects the depth of penetration that sabot prints, and writes a CSV table
 and a PNG beside Forrestal's cavity-expansion curves (tests/reference/). Run from anywhere:
     /usr/bin/python3 scripts/forrestal_sweep.py [--coarse] [--np 2] [--out run/forrestal]
---coarse uses the 0.8 mm variant (about 12 s a run); the default is the seed's 0.4 mm cells."""
+--coarse uses the 0.73 mm variant (-da_grid_x 38 -da_grid_y 400, about a minute a run on one core); the default is the seed's 0.4 mm cells."""
 import argparse
 import concurrent.futures as cf
 import csv
@@ -21,7 +21,7 @@ def run(v, mu, coarse, extra):
     args = [os.path.join(ROOT, "build", "sabot"), "-options_file", "options/problems/forrestal_rod.opts",
             "-rod_velocity", f"0,{-v},0", "-sabot_slide_friction", str(mu)] + extra
     if coarse:
-        args += ["-da_grid_x", "30", "-da_grid_y", "360"]
+        args += ["-da_grid_x", "38", "-da_grid_y", "400"]
     t0 = time.time()
     p = subprocess.run(args, cwd=ROOT, env=ENV, capture_output=True, text=True)
     m = re.search(r"depth of penetration ([-0-9.eE+]+) m .* velocity ([-0-9.eE+]+) m/s, mass ([-0-9.eE+]+) kg, length ([-0-9.eE+]+) m", p.stdout)

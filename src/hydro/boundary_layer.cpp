@@ -1,7 +1,8 @@
 /* Silling's boundary layer algorithm (seed section 2.2; Silling 1992): sliding between a hard and
    a soft material is moved out of the mixed cells into cells of the soft material.
    Each step, for every hard/soft pair:
-     interface cells      hold both materials (volume fractions above -sabot_slide_vf_min);
+     interface cells      hold both materials (volume fractions above -sabot_slide_vf_min), or hold
+                          the hard one and have a soft-only face neighbour;
      hard boundary layer  cells holding the hard material within the layer width of an interface cell;
      soft boundary layer  cells holding only the soft material within the layer width;
      slip layer           soft-only cells within the slip width: their deviatoric stress is set to zero,
@@ -41,6 +42,7 @@ PetscErrorCode SabotSlideSetFromOptions(Sabot s)
   PetscCall(PetscOptionsReal("-sabot_slide_layer_width", "Boundary-layer thickness (hard and soft), m (0: two cells of the finest size)", "Sabot", s->slide.layer_width, &s->slide.layer_width, NULL));
   PetscCall(PetscOptionsInt("-sabot_slide_average_cells", "Half-width k of the (2k+1)^dim averaging block for stresses and velocities (the seed: 4, i.e. 9 x 9 x 9)", "Sabot", s->slide.kavg, &s->slide.kavg, NULL));
   PetscCall(PetscOptionsReal("-sabot_slide_vf_min", "Smallest volume fraction that counts a material as present in a cell", "Sabot", s->slide.vf_min, &s->slide.vf_min, NULL));
+  PetscCall(PetscOptionsBool("-sabot_slide_rates", "Keep the sliding out of the shear rates of the cells beside the slip layer (0: corner means across it, for comparison)", "Sabot", s->slide.rates, &s->slide.rates, NULL));
   PetscCall(PetscOptionsBool("-sabot_slide", "Apply the boundary layer algorithm to the pairs (0: off, for comparison)", "Sabot", s->slide.on, &s->slide.on, NULL));
   PetscOptionsEnd();
   if (!fh && !fs) PetscFunctionReturn(PETSC_SUCCESS);
@@ -246,8 +248,21 @@ PetscErrorCode SabotSlideApply(Sabot s)
         PetscScalar       *y = q + I_NFIELD * n++;
         const PetscScalar *x = a + F_NFIELD * wat(i, j, k);
         for (PetscInt f = 0; f < I_NFIELD; f++) y[f] = 0;
-        if (!(x[F_VFH] > vmin && x[F_VFS] > vmin)) return;
+        if (!(x[F_VFH] > vmin)) return;
         const PetscInt I[3] = {i, j, k};
+        /* an interface cell holds both materials, or holds the hard one and has a soft-only face
+           neighbour (the two can meet on a cell face with no mixed cell between them: without this
+           the soft cell beyond would get no slip layer and stick to the rod) */
+        PetscBool contact = (PetscBool)(x[F_VFS] > vmin);
+        for (PetscInt d = 0; d < dim && !contact; d++)
+          for (PetscInt sgn = -1; sgn <= 1 && !contact; sgn += 2) {
+            PetscInt J[3] = {i, j, k};
+            J[d] += sgn;
+            if (!inside(J[0], J[1], J[2])) continue;
+            const PetscScalar *z = a + F_NFIELD * wat(J[0], J[1], J[2]);
+            if (z[F_VFS] > vmin && !(z[F_VFH] > vmin)) contact = PETSC_TRUE; /* a soft-only neighbour */
+          }
+        if (!contact) return;
         y[I_ON]             = 1;
         /* normal: -grad vf_hard by centred differences */
         PetscReal nrm[3] = {0, 0, 0}, gn = 0;
@@ -377,7 +392,7 @@ PetscErrorCode SabotSlideApply(Sabot s)
             }
         if (dmin2 == PETSC_MAX_REAL) return;
         PetscInt cls = 0;
-        if (hasH && hasS) cls = 1;
+        if (q[I_NFIELD * wat(i, j, k) + I_ON] != 0) cls = 1;
         else if (hasH) cls = 2;
         else cls = (dmin2 <= wsl) ? 4 : 3; /* dmin2: the smallest gap, m */
         if (lay[o] == 0 || cls == 4) lay[o] = cls;

@@ -186,6 +186,13 @@ PetscErrorCode SabotStrainRates(Sabot s, PetscReal alpha)
     PetscCall(VecRestoreArrayRead(s->f.vol, &V));
   }
   auto massless = [&](PetscInt d, PetscInt o) { return !(M[o - b.st[d]] + M[o] > 0); };
+  /* Silling's slip layer carries the sliding: a corner touching a slip-layer cell carries no shear
+     force (SabotStressForces), and no shear rate reaches the cells around it either. Else the
+     interface cells, one velocity for the rod's steel and the target beside it, would be sheared
+     by half the sliding jump and their (rod-stiff) elastic stress would drag the rod along. The
+     cell's rate is then the mean over the corners that remain. */
+  const PetscScalar *layer = NULL;
+  if (s->slide.layer && s->slide.on && s->slide.rates) PetscCall(VecGetArrayRead(s->slide.layer, &layer));
   SabotOwnedRange(b, lo, hi);
   SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
     const PetscInt I[3] = {i, j, k};
@@ -201,10 +208,15 @@ PetscErrorCode SabotStrainRates(Sabot s, PetscReal alpha)
       for (PetscInt e = d + 1; e < dim; e++) {
         const PetscInt   sd = b.st[d], se = b.st[e];
         const SabotAxis &ad = s->axis[d], &ae = s->axis[e];
-        PetscReal        gam = 0, rot = 0;
+        PetscReal        gam = 0, rot = 0, wc = 0;
         for (PetscInt a = 0; a < 2; a++)     /* d-face: low (a = 0) or high */
           for (PetscInt c = 0; c < 2; c++) { /* e-face: low (c = 0) or high */
             const PetscInt  od = o + a * sd, oe = o + c * se;
+            if (layer && layer[o] != 4) {
+              const PetscInt oc = o + (a - 1) * sd + (c - 1) * se; /* the corner's low cell */
+              if (layer[oc] == 4 || layer[oc + sd] == 4 || layer[oc + se] == 4 || layer[oc + sd + se] == 4) continue;
+            }
+            wc += 0.25;
             /* du_d/dx_e at the corner: the d-face values of the two cells across the e-face */
             const PetscInt  p1 = od + c * se, p0 = od + (c - 1) * se, q1 = oe + a * sd, q0 = oe + (a - 1) * sd;
             const PetscReal dude = (massless(d, p1) || massless(d, p0)) ? 0.0 : (uh(d, p1) - uh(d, p0)) / (ae.xc[I[e] + c + g] - ae.xc[I[e] + c - 1 + g]);
@@ -213,12 +225,17 @@ PetscErrorCode SabotStrainRates(Sabot s, PetscReal alpha)
             gam += 0.25 * (dude + dedu);
             rot += 0.25 * (dude - dedu);
           }
+        if (wc > 0 && wc < 1) {
+          gam /= wc;
+          rot /= wc;
+        }
         D[ShearSlot(d, e)][o] = 0.5 * gam;
         const PetscInt w      = (d == 0 && e == 1) ? 0 : (d == 1 && e == 2 ? 1 : 2);
         W[w][o]               = (w == 2) ? -0.5 * rot : 0.5 * rot; /* W_zx = -W_xz */
       }
   });
   PetscCall(VecRestoreArray(s->f.work[7], &M));
+  if (layer) PetscCall(VecRestoreArrayRead(s->slide.layer, &layer));
   for (PetscInt d = 0; d < dim; d++) {
     PetscCall(VecRestoreArrayRead(s->f.u[d], &u[d]));
     PetscCall(VecRestoreArrayRead(s->f.u0[d], &u0[d]));

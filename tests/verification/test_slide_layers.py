@@ -16,7 +16,9 @@ One step is run (the state at rest does not move, so the volume fractions in the
 the classification used) and the `layer` field is compared, cell by cell, with the geometric
 definition computed here from the cell centres and the dump's volume fractions
 (vf_min = 0.01, the default):
-  interface (1): cells holding both materials (vf_hard > vf_min and vf_soft > vf_min);
+  interface (1): cells holding both materials (vf_hard > vf_min and vf_soft > vf_min), and cells
+                 holding the hard material with a soft-only face neighbour (the two materials can
+                 meet on a cell face with no mixed cell between them);
   hard layer (2): other cells holding the hard material whose near side is within w of the centre
                   of an interface cell;
   slip layer (4): soft-only cells whose near side is within w_sl of an interface cell;
@@ -70,6 +72,9 @@ n30 = np.array([np.sin(np.pi / 6), np.cos(np.pi / 6)])
 c30 = np.array([0.020, 0.0197]) + 0.05 * n30
 SHAPES = {
     "flat": ["-hard_shape", "box", "-hard_lo", "-1,0.0203,-1", "-hard_hi", "1,1,1"],
+    # the interface on a cell face (y = 20 mm): no mixed cell; the steel row touching the al is the
+    # interface, and the al row beyond it must be slip layer (else it would stick to the steel)
+    "face": ["-hard_shape", "box", "-hard_lo", "-1,0.020,-1", "-hard_hi", "1,1,1"],
     "inclined": ["-hard_shape", "plate", "-hard_center", f"{c30[0]!r},{c30[1]!r},0",
                  "-hard_axis", f"{n30[0]!r},{n30[1]!r},0", "-hard_thickness", "0.1"],
     "circle": ["-hard_shape", "sphere", "-hard_center", "0.0203,0.0197,0", "-hard_radius", "0.0112"],
@@ -81,7 +86,14 @@ def expected_layers(d, wsl=WSL, wl=WL):
     vfh, vfs = d.fields["vf_steel"], d.fields["vf_al"]
     X, Y = np.meshgrid(d.x, d.y)
     hasH, hasS = vfh > VMIN, vfs > VMIN
-    iface = hasH & hasS
+    soft_only = hasS & ~hasH
+    # a face neighbour that is soft-only (walls: no neighbour)
+    touch = np.zeros_like(hasH)
+    touch[1:, :] |= soft_only[:-1, :]
+    touch[:-1, :] |= soft_only[1:, :]
+    touch[:, 1:] |= soft_only[:, :-1]
+    touch[:, :-1] |= soft_only[:, 1:]
+    iface = hasH & (hasS | touch)
     px, py = X[iface], Y[iface]
     dmin = np.full(X.shape, np.inf)
     for a, b in zip(px, py):
@@ -92,8 +104,7 @@ def expected_layers(d, wsl=WSL, wl=WL):
     # a cell is in a layer of width w when its near side, half its width off its centre, lies
     # within w of an interface cell's centre (so "one cell" of slip layer is the first row)
     dmin = dmin - 0.5 * H
-    exp[hasH & ~hasS & (dmin <= wl * tol)] = 2
-    soft_only = hasS & ~hasH
+    exp[hasH & ~iface & (dmin <= wl * tol)] = 2
     exp[soft_only & (dmin <= wl * tol)] = 3
     exp[soft_only & (dmin <= wsl * tol)] = 4
     # ties: the closest any centre distance comes to either width, in cells
@@ -111,7 +122,7 @@ def check_case(label, d, wsl=WSL, wl=WL, ties=False):
     if not ties:
         C.check(near > 0.01, f"{label}: no centre distance within 0.01 h of a width ({near:.3f} h)")
     C.check(counts[1] > 0 and min(counts[2:]) > 0, f"{label}: every class present ({counts})")
-    C.check(np.array_equal(lay == 1, iface), f"{label}: interface cells are exactly the mixed cells "
+    C.check(np.array_equal(lay == 1, iface), f"{label}: interface cells are exactly the geometric ones "
             f"({int(((lay == 1) != iface).sum())} cells differ)")
     hard_ok = bool(np.all(d.fields["vf_steel"][lay == 2] > VMIN))
     C.check(hard_ok, f"{label}: hard-layer cells contain the hard material (min vf_steel "
@@ -129,6 +140,11 @@ for shape, sopts in SHAPES.items():
     t = time.time()
     d, _ = sr.run(BASE + WALLS + sopts + ["-sabot_max_steps", "1"], name=f"layers-{shape}")
     lays[shape] = check_case(f"{shape} [{time.time() - t:.1f} s]", d)
+
+iface_face = lays["face"] == 1
+C.check(iface_face.sum() == 40 and np.all(iface_face[20, :]), f"face: the steel row on the face (j = 20) is the "
+        f"interface ({int(iface_face.sum())} interface cells)")
+C.check(np.all(lays["face"][19, :] == 4), "face: the al row below the face (j = 19) is slip layer")
 
 t = time.time()
 d, _ = sr.run(BASE + PERIODIC + SHAPES["flat"] + ["-sabot_max_steps", "1"], name="layers-flat-periodic")
