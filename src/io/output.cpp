@@ -300,7 +300,7 @@ PetscErrorCode SabotOutputSetUp(Sabot s)
     PetscCall(PetscFOpen(s->comm, s->history_file, "w", &s->history));
     std::string cols = "step,time,dt,mass,momentum_x,momentum_y,momentum_z,kinetic,internal,total,boundary_work,total_minus_boundary_work";
     for (auto &m : s->mat) cols += ",mass_" + m.name + ",internal_" + m.name;
-    if (s->track >= 0) cols += ",nose,depth,penetrator_velocity,penetrator_mass,penetrator_length";
+    if (s->track >= 0) cols += ",nose,depth,penetrator_velocity,penetrator_mass,penetrator_length,penetrator_cx,penetrator_cy,penetrator_cz,penetrator_vx,penetrator_vy,penetrator_vz,penetrator_omega_x,penetrator_omega_y,penetrator_omega_z";
     PetscCall(PetscFPrintf(s->comm, s->history, "%s\n", cols.c_str()));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -481,6 +481,78 @@ PetscErrorCode SabotTrack(Sabot s, PetscReal *nose, PetscReal *tail, PetscReal *
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The tracked material's rigid-body motion: centre of mass c, its velocity V, and the angular
+   velocity about c, each component omega_a = L_a / I_aa, with L = sum m (x - c) x v and I_aa the
+   moment of inertia about the axis a through c (cells as uniform bricks: each adds its own
+   m (dx_b^2 + dx_c^2) / 12). Exact for a rigid body spinning about a principal axis; for a sphere about
+   any axis. Cells holding the material count with its mass vf rho V and the cell-centre velocity.
+   One pass of raw moments (sum m, m x, m v, m x x, m x v) and one SUM reduction; the moments are
+   shifted to c afterwards (parallel-axis theorem). On a half grid with a symmetry plane normal to
+   axis a, the columns of the mirrored body are c and V in the plane and omega_a; the others are the
+   half body's. In r-z the body lies on the axis and does not spin: c_r = V_r = omega = 0. */
+static PetscErrorCode SabotTrackMotion(Sabot s, PetscReal c[3], PetscReal vc[3], PetscReal omega[3])
+{
+  const SabotBox &b = s->box;
+  const PetscInt  m = s->track, dim = s->dim, g = SABOT_GHOST;
+  PetscInt        lo[3], hi[3];
+  const PetscScalar *vf, *rho, *V, *u[3];
+  /* [0] m, [1..3] m x, [4..6] m v, [7..15] m x_a x_b, [16..24] m x_a v_b, [25..27] m dx_a^2 / 12 */
+  PetscReal loc[28] = {0}, glob[28];
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(s->f.vf[m], &vf));
+  PetscCall(VecGetArrayRead(s->f.rho[m], &rho));
+  PetscCall(VecGetArrayRead(s->f.vol, &V));
+  for (PetscInt d = 0; d < dim; d++) PetscCall(VecGetArrayRead(s->f.u[d], &u[d]));
+  SabotOwnedRange(b, lo, hi);
+  SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
+    const PetscInt  I[3] = {i, j, k};
+    const PetscReal M    = vf[o] * rho[o] * V[o];
+    PetscReal       x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+    if (M <= 0) return;
+    for (PetscInt d = 0; d < dim; d++) {
+      x[d] = s->axis[d].xc[I[d] + g];
+      v[d] = 0.5 * (u[d][o] + u[d][o + b.st[d]]);
+      loc[25 + d] += M * PetscSqr(s->axis[d].dx[I[d] + g]) / 12;
+    }
+    loc[0] += M;
+    for (PetscInt a = 0; a < 3; a++) {
+      loc[1 + a] += M * x[a];
+      loc[4 + a] += M * v[a];
+      for (PetscInt e = 0; e < 3; e++) {
+        loc[7 + 3 * a + e] += M * x[a] * x[e];
+        loc[16 + 3 * a + e] += M * x[a] * v[e];
+      }
+    }
+  });
+  PetscCall(VecRestoreArrayRead(s->f.vf[m], &vf));
+  PetscCall(VecRestoreArrayRead(s->f.rho[m], &rho));
+  PetscCall(VecRestoreArrayRead(s->f.vol, &V));
+  for (PetscInt d = 0; d < dim; d++) PetscCall(VecRestoreArrayRead(s->f.u[d], &u[d]));
+  PetscCall(MPIU_Allreduce(loc, glob, 28, MPIU_REAL, MPIU_SUM, s->comm));
+  const PetscReal M = glob[0];
+  PetscReal       S[3][3], L[3][3]; /* second moments about c: sum m x'_a x'_b, sum m x'_a v'_b */
+  for (PetscInt a = 0; a < 3; a++) {
+    c[a]     = M > 0 ? glob[1 + a] / M : 0;
+    vc[a]    = M > 0 ? glob[4 + a] / M : 0;
+    omega[a] = 0;
+  }
+  for (PetscInt a = 0; a < 3; a++)
+    for (PetscInt e = 0; e < 3; e++) {
+      S[a][e] = glob[7 + 3 * a + e] - M * c[a] * c[e];
+      L[a][e] = glob[16 + 3 * a + e] - M * c[a] * vc[e];
+    }
+  if (s->geometry == SABOT_GEOM_AXISYMMETRIC) c[0] = vc[0] = 0;
+  else if (M > 0 && dim >= 2) {
+    for (PetscInt a = (dim == 2 ? 2 : 0); a < 3; a++) { /* 2D planar: the spin about z only */
+      const PetscInt  p = (a + 1) % 3, q = (a + 2) % 3;
+      const PetscReal Ia = S[p][p] + S[q][q] + glob[25 + p] + glob[25 + q];
+      omega[a] = Ia > 0 ? (L[p][q] - L[q][p]) / Ia : 0;
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode SabotHistoryWrite(Sabot s)
 {
   PetscReal mass, mom[3], ke, ie, bw;
@@ -495,7 +567,12 @@ PetscErrorCode SabotHistoryWrite(Sabot s)
   if (s->track >= 0) {
     PetscReal nose, tail, vel, mass;
     PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass));
+    PetscReal c[3], vc[3], omega[3];
     PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g,%.17g,%.17g,%.17g,%.17g", (double)nose, (double)(nose - s->track_surface), (double)vel, (double)mass, (double)(nose - tail)));
+    PetscCall(SabotTrackMotion(s, c, vc, omega));
+    for (PetscInt a = 0; a < 3; a++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)c[a]));
+    for (PetscInt a = 0; a < 3; a++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)vc[a]));
+    for (PetscInt a = 0; a < 3; a++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)omega[a]));
   }
   PetscCall(PetscFPrintf(s->comm, s->history, "\n"));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -1,0 +1,187 @@
+#!/usr/bin/python3
+"""Coarse variants of the seed's 3D sample calculations (examples/*.opts; Silling, "Simulation of
+Penetration and Perforation with CTH", section 3, Figures 3.3-3.5), each run on 2 ranks with the
+example's own options file and a coarser grid given on the command line:
+
+  sphere_grazing_10deg.opts  13 mm elastic sphere, 2700 kg/m^3, 2 km/s at 10 deg onto a Y = 0.5 GPa
+                             aluminum slab, mu = 0.1, to 25 us; 2 mm cells (40 x 22 x 10), plus the
+                             same with mu = 0 for comparison (printed, not asserted);
+  sphere_oblique_45deg.opts  the same at 45 deg with an 8000 kg/m^3 sphere, to 30 us; 2 mm cells
+                             (27 x 26 x 10);
+  yawed_rod_elastic.opts     8 x 40 mm elastic rod, 1.5 km/s, 10 deg yaw, 20 mm plate, to 31.5 us;
+  yawed_rod_plastic.opts     the same rod elastic-perfectly plastic (Y = 2.5 GPa), to 35 us;
+                             both on 1.5 mm cells with the plate cut to 42 mm across (28 x 68 x 14):
+                             on 2 mm cells (2 across the rod's radius) the elastic rod breaks into
+                             three pieces by 31.5 us, which is the grid, not the physics.
+All grids are half grids: the vertical plane of flight (of the yaw) z = 0 is a reflecting plane.
+
+Frame: x horizontal along the flight, y up, z across; the target's front face is y = 0.
+The history's tracked columns (src/io/output.cpp): penetrator_cx/cy (centre of mass),
+penetrator_vx/vy (its velocity), penetrator_omega_z (spin about the axis normal to the plane of
+flight, L_z / I_zz about the centre of mass), penetrator_length.
+
+What is asserted, with the reasons (the seed gives pictures, not numbers):
+ 1. grazing sphere (Fig. 3.3, "the bounce of the projectile off the surface"):
+    a. the normal velocity reverses: vy < 0 at the start, vy > +50 m/s at 25 us (the sphere moves
+       away from the slab; 50 m/s is 15 % of the impact's normal component, 347 m/s, well above
+       the noise of a centre-of-mass velocity, < 5 m/s before contact);
+    b. the centre is above the original surface, cy > 0, and rising over the last 5 us;
+    c. it spins "forward-rolling": friction on the bottom of the sphere (contact point at -R y)
+       opposes its sliding along +x, force -F x, torque (-R y) x (-F x) = -R F z: omega_z < 0 in
+       this right-handed frame (a ball rolling along +x on a floor has omega_z = -v/R). Normal
+       forces on a sphere pass through its centre and give no torque. Asserted: omega_z at 25 us
+       below -1000 rad/s, with |omega_z| < 1000 at t = 0 (the spin a purely translating sphere
+       shows through the cell-centre sampling: a few rad/s; the sphere starts 0.5 mm above the
+       slab, but the slab's top row of cells, mixed with void, reaches up to y = 0.45 mm on this
+       grid, so on the grid contact begins at once); the impulse estimate of friction's spin is
+       mu m 2 v_n R / I = 2.5 x 0.1 x 694 m/s / 6.5 mm ~ 27000 rad/s.
+       The mu = 0 run is printed beside it: on this grid the spin it gets is as large, i.e. it is
+       not friction but the numerical coupling the seed mentions ("the rotation is also partially
+       due to numerical errors").
+ 1d. the tracked columns (cx, cy, vx, vy, omega_z) equal the same sums done in Python from the
+    final dump, to round-off (1e-9 relative): the C++ reduction over ranks is what it says.
+ 2. 45-degree sphere (Fig. 3.4, "the sphere penetrates the target rather than ricocheting", "still
+    moving" at 30 us): centre below the original surface, cy < -R/2 = -3.25 mm (half a radius:
+    clearly inside, not grazing), still moving down (vy < 0) and |v| > 100 m/s.
+ 3. yawed rods (Fig. 3.5b,c). The rod's mass: steel in the largest 6-connected piece of cells more
+    than half steel, plus the one-cell layer of mixed cells around it (its surface; on this grid
+    those hold ~11 % of the steel at t = 0). Steel outside that region, whether left in the plate
+    or flung off, is what the rod has lost. The remap conserves the steel to round-off (the total
+    is printed), so loss means erosion or break-up.
+    a. the elastic rod keeps its mass: loss < 2 % (it cannot erode: it never yields; 2 % allows
+       the surface cells that touch the target's mixed cells to change hands);
+    b. the plastic rod loses more mass than the elastic one (the seed: "Note the extensive erosion
+       of the rod"); the fractions are printed;
+    c. the plastic rod loses more length than the elastic one (penetrator_length, cells more than
+       half steel along the flight direction), by more than two cells (3 mm).
+    Printed, not asserted: the intact fraction (cells more than half steel) at t = 0 and the end,
+    the depth (nose below the front face; the plate's back face is 20 mm down) and the velocity.
+
+Known failure when this test was written (reported, not hidden): 3b fails on this grid. The
+plastic rod's mass stays in one piece (loss -0.02 %); it flattens into a mushroom (length 40.5 ->
+24 mm, 3c passes) but the material does not flow off it as the seed's erosion does, while the
+elastic rod loses 0.7 % (intact fraction 0.888 -> 0.817: its surface cells mix with the target).
+Check 1c passes, but the mu = 0 run spins as fast (-3.75e4 vs -3.67e4 rad/s; on 1.5 mm cells
+-3.3e4 vs -4.0e4): the sign is right, the size is mostly the grid's. Nor does either rod perforate the plate by the seed's times on this grid:
+the plate, with no failure model (the seed gives none), bulges ahead of the nose.
+"""
+import os
+import time
+
+import numpy as np
+from scipy import ndimage
+
+import sabot_run as sr
+
+T0 = time.time()
+C = sr.Checks()
+R_SPHERE = 0.0065
+
+
+def ex(name):
+    return sr.opts_file(os.path.join("examples", name))
+
+
+def final_row(h):
+    return {k: float(h[k][-1]) for k in h.dtype.names}
+
+
+def run(label, opts, **kw):
+    t = time.time()
+    d, p = sr.run(opts, nranks=2, name=label, history=True, **kw)
+    h = sr.read_history(d.history)
+    print(f"  {label}: {int(h['step'][-1])} steps to t = {h['time'][-1] * 1e6:.2f} us [{time.time() - t:.1f} s]", flush=True)
+    return d, h
+
+
+# ---- 1. grazing sphere ---------------------------------------------------------------------
+G = ex("sphere_grazing_10deg.opts") + ["-da_grid_x", "40", "-da_grid_y", "22", "-da_grid_z", "10"]
+dg, h = run("grazing", G)
+_, h0 = run("grazing-mu0", G + ["-sabot_slide_friction", "0"])
+f, f0 = final_row(h), final_row(h0)
+late = h["time"] >= h["time"][-1] - 5e-6
+spin_noise = abs(float(h["penetrator_omega_z"][0]))  # at t = 0: the sampling of a translating sphere
+for lab, r in (("mu=0.1", f), ("mu=0 (comparison)", f0)):
+    print(f"  grazing {lab}: centre ({r['penetrator_cx'] * 1e3:.2f}, {r['penetrator_cy'] * 1e3:.2f}) mm, velocity "
+          f"({r['penetrator_vx']:.1f}, {r['penetrator_vy']:.1f}) m/s, omega_z {r['penetrator_omega_z']:.4g} rad/s, "
+          f"lowest point {r['depth'] * 1e3:.2f} mm below the surface")
+print(f"  grazing: lowest centre height over the run {h['penetrator_cy'].min() * 1e3:.2f} mm (R = 6.5 mm); spin at t = 0 "
+      f"|omega_z| {spin_noise:.3g} rad/s; omega_z(mu=0.1) / omega_z(mu=0) = "
+      f"{f['penetrator_omega_z'] / f0['penetrator_omega_z']:.3f}")
+C.check(h["penetrator_vy"][0] < -300 and f["penetrator_vy"] > 50,
+        f"grazing: normal velocity reverses: vy {h['penetrator_vy'][0]:.1f} -> {f['penetrator_vy']:.1f} m/s (> +50 at 25 us)")
+C.check(f["penetrator_cy"] > 0 and h["penetrator_cy"][late][-1] > h["penetrator_cy"][late][0],
+        f"grazing: centre above the original surface and rising: cy {f['penetrator_cy'] * 1e3:.2f} mm > 0, "
+        f"{h['penetrator_cy'][late][0] * 1e3:.2f} -> {h['penetrator_cy'][late][-1] * 1e3:.2f} mm over the last 5 us")
+C.check(f["penetrator_omega_z"] < -1000 and spin_noise < 1000,
+        f"grazing: forward-rolling spin (the sign friction gives), omega_z {f['penetrator_omega_z']:.4g} rad/s < -1000 "
+        f"(at t = 0 {spin_noise:.3g}, < 1000)")
+
+# the tracked columns against the same sums done here from the final dump (cell-centre velocities,
+# cells as uniform bricks): the C++ and this are the same formula, so round-off (1e-9) is the bound
+V = np.diff(dg.zf)[:, None, None] * np.diff(dg.yf)[None, :, None] * np.diff(dg.xf)[None, None, :]
+m = dg.fields["vf_sphere"] * dg.fields["density_sphere"] * V
+Z, Y, X = np.meshgrid(dg.z, dg.y, dg.x, indexing="ij")
+vx, vy = dg.fields["vx"], dg.fields["vy"]
+M = m.sum()
+cx, cy, Vx, Vy = (m * X).sum() / M, (m * Y).sum() / M, (m * vx).sum() / M, (m * vy).sum() / M
+Lz = (m * ((X - cx) * (vy - Vy) - (Y - cy) * (vx - Vx))).sum()
+Izz = (m * ((X - cx) ** 2 + (Y - cy) ** 2)).sum() + (m * (np.diff(dg.xf)[None, None, :] ** 2 + np.diff(dg.yf)[None, :, None] ** 2) / 12).sum()
+mine = dict(penetrator_cx=cx, penetrator_cy=cy, penetrator_vx=Vx, penetrator_vy=Vy, penetrator_omega_z=Lz / Izz)
+err = max(abs(f[k] - v) / max(abs(v), 1e-300) for k, v in mine.items())
+C.check(err < 1e-9, f"grazing: history's centre of mass, its velocity and omega_z equal the sums from the final dump "
+        f"(largest relative difference {err:.2e} < 1e-9; omega_z {Lz / Izz:.6g} rad/s)")
+
+# ---- 2. 45-degree sphere -------------------------------------------------------------------
+_, h = run("oblique45", ex("sphere_oblique_45deg.opts") + ["-da_grid_x", "27", "-da_grid_y", "26", "-da_grid_z", "10"])
+f = final_row(h)
+speed = float(np.hypot(f["penetrator_vx"], f["penetrator_vy"]))
+print(f"  45 deg: centre ({f['penetrator_cx'] * 1e3:.2f}, {f['penetrator_cy'] * 1e3:.2f}) mm, velocity "
+      f"({f['penetrator_vx']:.1f}, {f['penetrator_vy']:.1f}) m/s, omega_z {f['penetrator_omega_z']:.4g} rad/s, "
+      f"lowest point {f['depth'] * 1e3:.2f} mm below the surface")
+C.check(f["penetrator_cy"] < -R_SPHERE / 2, f"45 deg: the sphere penetrates: centre {f['penetrator_cy'] * 1e3:.2f} mm "
+        f"below the original surface (< -3.25 mm)")
+C.check(f["penetrator_vy"] < 0 and speed > 100, f"45 deg: still moving into the target at 30 us: vy "
+        f"{f['penetrator_vy']:.1f} m/s < 0, |v| {speed:.1f} m/s > 100")
+
+# ---- 3. yawed rods -------------------------------------------------------------------------
+ROD = ["-da_grid_x", "28", "-sabot_xmin", "-0.021", "-sabot_xmax", "0.021", "-da_grid_y", "68", "-da_grid_z", "14"]
+DY = 0.102 / 68  # cell size along the flight
+
+
+def rod_mass(d):
+    """(steel in the rod: largest piece of cells > half steel plus its one-cell surface layer,
+    all steel, steel in cells > half steel)"""
+    V = np.diff(d.zf)[:, None, None] * np.diff(d.yf)[None, :, None] * np.diff(d.xf)[None, None, :]
+    vf = d.fields["vf_rod"]
+    m = vf * d.fields["density_rod"] * V
+    lab, n = ndimage.label(vf > 0.5)
+    if n == 0:
+        return 0.0, float(m.sum()), 0.0
+    sizes = ndimage.sum(m, lab, index=np.arange(1, n + 1))
+    body = ndimage.binary_dilation(lab == 1 + int(np.argmax(sizes)))
+    return float(m[body].sum()), float(m.sum()), float(m[vf > 0.5].sum())
+
+
+d0, _ = sr.run(ex("yawed_rod_elastic.opts") + ROD + ["-sabot_max_steps", "0"], nranks=2, name="rod-t0")
+rod0, tot0, intact0 = rod_mass(d0)
+res = {}
+for label, name in (("elastic", "yawed_rod_elastic.opts"), ("plastic", "yawed_rod_plastic.opts")):
+    d, h = run("rod-" + label, ex(name) + ROD)
+    rod, tot, intact = rod_mass(d)
+    f = final_row(h)
+    res[label] = dict(loss=1 - rod / rod0, dL=float(h["penetrator_length"][0] - f["penetrator_length"]))
+    print(f"  rod {label}: t = {f['time'] * 1e6:.1f} us, rod mass {rod0:.6g} -> {rod:.6g} kg (loss {res[label]['loss']:+.4f}); "
+          f"all steel {tot0:.7g} -> {tot:.7g} kg; intact (cells > half steel) {intact0 / tot0:.3f} -> {intact / tot:.3f} "
+          f"of the steel; length {h['penetrator_length'][0] * 1e3:.1f} -> {f['penetrator_length'] * 1e3:.1f} mm; "
+          f"nose {f['depth'] * 1e3:.1f} mm below the front face (back face at 20 mm); velocity "
+          f"{f['penetrator_velocity']:.0f} m/s; omega_z {f['penetrator_omega_z']:.4g} rad/s")
+e, p = res["elastic"], res["plastic"]
+C.check(abs(e["loss"]) < 0.02, f"elastic rod keeps its mass: loss {e['loss']:+.4f} within 0.02")
+C.check(p["loss"] > e["loss"], f"plastic rod loses more mass than the elastic one: {p['loss']:+.4f} > {e['loss']:+.4f}"
+        + ("" if p["loss"] > e["loss"] else "  [KNOWN FAILURE on this coarse grid: the plastic rod mushrooms but "
+           "does not shed material; see the docstring]"))
+C.check(p["dL"] > e["dL"] + 2 * DY, f"plastic rod loses more length than the elastic one: {p['dL'] * 1e3:.1f} mm > "
+        f"{e['dL'] * 1e3:.1f} mm + two cells ({2 * DY * 1e3:.1f} mm)")
+print(f"runtime {time.time() - T0:.1f} s")
+C.finish()
