@@ -39,28 +39,34 @@ def main():
     ap.add_argument("--velocities", default="400,600,800,959,1000,1200,1300")
     ap.add_argument("--frictionless", default="600,959,1200", help="velocities also run with mu = 0")
     ap.add_argument("--out", default="run/forrestal")
+    ap.add_argument("--plot-only", action="store_true", help="re-plot the table OUT.csv of an earlier sweep")
     ap.add_argument("extra", nargs="*", help="further sabot options")
     a = ap.parse_args()
     jobs = [(float(v), a.mu) for v in a.velocities.split(",")] + [(float(v), 0.0) for v in a.frictionless.split(",") if v]
     os.makedirs(os.path.dirname(os.path.join(ROOT, a.out)) or ".", exist_ok=True)
-    with cf.ThreadPoolExecutor(a.np) as ex:
-        rows = list(ex.map(lambda j: run(j[0], j[1], a.coarse, a.extra), jobs))
     out = os.path.join(ROOT, a.out)
-    with open(out + ".csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["velocity", "mu", "depth_mm", "residual_velocity", "mass_kg", "length_mm", "seconds", "status"])
-        w.writeheader()
-        for r in rows:
-            w.writerow(r)
-            print(r)
+    if a.plot_only:  # re-plot an existing table
+        with open(out + ".csv") as f:
+            rows = [dict(r, velocity=float(r["velocity"]), mu=float(r["mu"]), depth_mm=float(r["depth_mm"])) for r in csv.DictReader(f)]
+    else:
+        with cf.ThreadPoolExecutor(a.np) as ex:
+            rows = list(ex.map(lambda j: run(j[0], j[1], a.coarse, a.extra), jobs))
+        with open(out + ".csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=["velocity", "mu", "depth_mm", "residual_velocity", "mass_kg", "length_mm", "seconds", "status"])
+            w.writeheader()
+            for r in rows:
+                w.writerow(r)
+                print(r)
     import numpy as np
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    ref = np.genfromtxt(os.path.join(ROOT, "tests/reference/forrestal_1991_cavity_expansion.csv"), delimiter=",", comments="#", names=True)
+    with open(os.path.join(ROOT, "tests/reference/forrestal_1991_cavity_expansion.csv")) as f:
+        lines = [ln.strip().split(",") for ln in f if ln.strip() and not ln.startswith("#")]
+    ref = np.array([[float(v) for v in ln] for ln in lines[1:]])
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    names = ref.dtype.names
-    ax.plot(ref[names[0]], ref[names[1]], "k-", label="cavity expansion, A=4.50, B=1.13")
-    ax.plot(ref[names[0]], ref[names[2]], "k--", label="cavity expansion, A=4.56, B=1.5")
+    ax.plot(ref[:, 0], ref[:, 1], "k-", label="cavity expansion, A=4.50, B=1.13")
+    ax.plot(ref[:, 0], ref[:, 2], "k--", label="cavity expansion, A=4.56, B=1.5")
     for mu, mk in ((a.mu, "o"), (0.0, "s")):
         sel = [r for r in rows if r["mu"] == mu and r["status"] == "ok"]
         if sel:
