@@ -119,6 +119,7 @@ struct SabotSlide {
   PetscReal mu = 0.0, slip_width = 0, layer_width = 0, vf_min = 0.01;
   PetscInt  kavg = 4, klay = 2;
   PetscBool on = PETSC_TRUE;
+  std::vector<char> near; /* scratch: cells within the layer reach of an interface cell */
   PetscBool rates = PETSC_TRUE; /* keep the sliding jump out of the shear rates of the cells beside the slip layer */
   DM        da = NULL, dai = NULL;  /* wide-stencil DMDAs: packed cell data, interface-cell data */
   Vec       g = NULL, l = NULL, gi = NULL, li = NULL;

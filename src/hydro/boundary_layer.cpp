@@ -369,11 +369,29 @@ PetscErrorCode SabotSlideApply(Sabot s)
       PetscCall(VecGetArray(s->slide.layer, &lay));
       for (PetscInt c = 0; c < 6; c++)
         if (s->f.s[c]) PetscCall(VecGetArray(s->f.s[c], &sd[c]));
+      /* cells with an interface cell within the layer reach (a box of half-width L): a separable
+         max filter of the interface flag, so the (2L+1)^dim search below runs only near the
+         interfaces (the rest of the target would find nothing) */
+      const PetscInt ntot = gm[0] * gm[1] * gm[2];
+      if ((PetscInt)s->slide.near.size() < 2 * ntot) s->slide.near.resize(2 * ntot);
+      char *nr = s->slide.near.data(), *tmp = nr + ntot;
+      for (PetscInt n = 0; n < ntot; n++) nr[n] = q[I_NFIELD * n + I_ON] != 0;
+      for (PetscInt d = 0; d < dim; d++) {
+        const PetscInt str = d == 0 ? 1 : (d == 1 ? gm[0] : gm[0] * gm[1]);
+        for (PetscInt n = 0; n < ntot; n++) {
+          const PetscInt id = (n / str) % gm[d];
+          char           v  = 0;
+          for (PetscInt l = PetscMax(-L, -id); l <= PetscMin(L, gm[d] - 1 - id) && !v; l++) v = nr[n + l * str];
+          tmp[n] = v;
+        }
+        std::swap(nr, tmp);
+      }
       SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
         const PetscInt     I[3] = {i, j, k};
         const PetscScalar *x    = a + F_NFIELD * wat(i, j, k);
         const PetscBool    hasH = (PetscBool)(x[F_VFH] > vmin), hasS = (PetscBool)(x[F_VFS] > vmin);
         if (!hasH && !hasS) return;
+        if (!nr[wat(i, j, k)]) return;
         PetscReal dmin2 = PETSC_MAX_REAL;
         for (PetscInt c = -L * ext[2]; c <= L * ext[2]; c++)
           for (PetscInt bb = -L * ext[1]; bb <= L * ext[1]; bb++)
