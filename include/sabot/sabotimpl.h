@@ -120,6 +120,7 @@ struct SabotSlide {
   PetscInt  kavg = 4, klay = 2;
   PetscBool on = PETSC_TRUE;
   std::vector<char> near; /* scratch: cells within the layer reach of an interface cell */
+  PetscBool remap_tangential = PETSC_FALSE; /* material crossing into or out of the slip layer keeps the tangential velocity of the side it enters */
   PetscBool rates = PETSC_TRUE; /* keep the sliding jump out of the shear rates of the cells beside the slip layer */
   DM        da = NULL, dai = NULL;  /* wide-stencil DMDAs: packed cell data, interface-cell data */
   Vec       g = NULL, l = NULL, gi = NULL, li = NULL;

@@ -42,6 +42,7 @@ PetscErrorCode SabotSlideSetFromOptions(Sabot s)
   PetscCall(PetscOptionsReal("-sabot_slide_layer_width", "Boundary-layer thickness (hard and soft), m (0: two cells of the finest size)", "Sabot", s->slide.layer_width, &s->slide.layer_width, NULL));
   PetscCall(PetscOptionsInt("-sabot_slide_average_cells", "Half-width k of the (2k+1)^dim averaging block for stresses and velocities (the seed: 4, i.e. 9 x 9 x 9)", "Sabot", s->slide.kavg, &s->slide.kavg, NULL));
   PetscCall(PetscOptionsReal("-sabot_slide_vf_min", "Smallest volume fraction that counts a material as present in a cell", "Sabot", s->slide.vf_min, &s->slide.vf_min, NULL));
+  PetscCall(PetscOptionsBool("-sabot_slide_remap_tangential", "In the remap, material crossing between the hard layers and the slip layer keeps the tangential velocity of the side it enters (experimental; 0: upwind, as everywhere else)", "Sabot", s->slide.remap_tangential, &s->slide.remap_tangential, NULL));
   PetscCall(PetscOptionsBool("-sabot_slide_rates", "Keep the sliding out of the shear rates of the cells beside the slip layer (0: corner means across it, for comparison)", "Sabot", s->slide.rates, &s->slide.rates, NULL));
   PetscCall(PetscOptionsBool("-sabot_slide", "Apply the boundary layer algorithm to the pairs (0: off, for comparison)", "Sabot", s->slide.on, &s->slide.on, NULL));
   PetscOptionsEnd();

@@ -316,6 +316,8 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   PetscCall(VecGetArray(s->f.work[W_HU], &HU));
   PetscCall(VecGetArray(s->f.work[W_HK], &HK));
   PetscCall(VecGetArray(s->f.work[W_KE], &KE));
+  const PetscScalar *lay = NULL;
+  if (s->slide.layer && s->slide.on && s->slide.remap_tangential) PetscCall(VecGetArrayRead(s->slide.layer, &lay));
 
   /* face control-volume mass from the pre-sweep cell masses; boundary faces own half a cell */
   auto cvmass = [&](PetscInt ic, PetscInt o) {
@@ -358,7 +360,17 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
     const PetscInt  cm_ = (c == d) ? 1 : 0;
     const PetscReal mlo = cvmass(J[c] - cm_, dn - std_), mhi = cvmass(J[c] + cm_, dn + std_);
     const PetscReal du  = (mlo > 0 && mhi > 0) ? SabotLimitedDelta(s->limiter, u[dn - std_], u[dn], u[dn + std_], pos[jd - 1], pos[jd], pos[jd + 1], cvwidth(jd)) : 0.0;
-    const PetscReal uf   = u[dn] + 0.5 * sg * (1 - nu) * du;
+    PetscReal       uf   = u[dn] + 0.5 * sg * (1 - nu) * du;
+    if (lay && c != d) {
+      /* material crossing between the rod's layers (interface, hard) and the slip layer keeps the
+         tangential velocity of the side it enters: it never had the other side's (one velocity per
+         cell is a kinematic stand-in there); momentum stays conserved, the flux leaves one control
+         volume and enters the other */
+      auto rod  = [&](PetscInt q) { return lay[q] == 1 || lay[q] == 2; };
+      auto slip = [&](PetscInt q) { return lay[q] == 4; };
+      const PetscInt a0 = o - std_, a1 = o, b0 = o - std_ - stc, b1 = o - stc;
+      if ((rod(a0) && slip(a1)) || (slip(a0) && rod(a1)) || (rod(b0) && slip(b1)) || (slip(b0) && rod(b1))) uf = u[h > 0 ? o : o - std_];
+    }
     HU[o]                = h * uf;
     HK[o]                = h * 0.5 * uf * uf;
   });
@@ -413,6 +425,7 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   PetscCall(VecRestoreArray(s->f.work[W_HU], &HU));
   PetscCall(VecRestoreArray(s->f.work[W_HK], &HK));
   PetscCall(VecRestoreArray(s->f.work[W_KE], &KE));
+  if (lay) PetscCall(VecRestoreArrayRead(s->slide.layer, &lay));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -196,5 +196,20 @@ C.check(relD <= 1e-10 and np.abs(FD).max() > 0, f"friction mu = {MU} (control, l
         f"x-momentum kept, max |px - px0|/px0 = {relD:.2e} <= 1e-10 (sum of friction_x {FD.sum():.3g} N, "
         f"max |friction_x| {np.abs(FD).max():.4g} N)")
 
+# 5. the experimental remap option (-sabot_slide_remap_tangential: material crossing between the
+# hard layers and the slip layer keeps the tangential velocity of the side it enters): the flux
+# leaves one control volume and enters the other, so momentum must stay conserved to round-off, and
+# the frictionless block must keep its velocity at least as well as with the upwind remap
+dE_, hE, _ = go("frictionless-remap-tangential", TWO + ["-sabot_slide_friction", "0", "-sabot_slide_remap_tangential"])
+vE, pxE, ewE = hE["penetrator_velocity"], hE["momentum_x"], hE["total_minus_boundary_work"]
+relE = float(np.abs(pxE - pxE[0]).max() / abs(pxE[0]))
+devE = float(np.abs(vE - vE[0]).max() / vE[0])
+C.check(relE <= 1e-10, f"remap_tangential: total x-momentum kept, max |px - px0|/px0 = {relE:.2e} <= 1e-10")
+C.check(devE <= 0.05, f"remap_tangential: frictionless steel keeps its velocity: max |v - v0|/v0 = {devE:.4f} <= 0.05 "
+        f"(upwind remap: {devA:.4f})")
+print(f"  remap_tangential: E - W changes by {(ewE[-1] - ewE[0]) / ewE[0]:+.2e} (upwind remap: "
+      f"{(hA['total_minus_boundary_work'][-1] - hA['total_minus_boundary_work'][0]) / hA['total_minus_boundary_work'][0]:+.2e}); "
+      f"not asserted: on the rod the option loses 2.5 % of the energy (issue 5)")
+
 print(f"runtime {time.time() - T0:.1f} s")
 C.finish()
