@@ -60,6 +60,13 @@ static inline PetscInt ShearSlot(PetscInt d, PetscInt e)
   return (a == 0 && b == 1) ? 3 : (a == 1 && b == 2 ? 4 : 5);
 }
 
+/* Does the corner of d-face slot f towards see (the four cells f - sdd, f, f - sdd + see, f + see)
+   touch a slip-layer cell? Such a corner carries no shear force and gives no shear rate. */
+static inline bool SlipCorner(const PetscScalar *layer, PetscInt f, PetscInt sdd, PetscInt see)
+{
+  return layer[f - sdd] == 4 || layer[f] == 4 || layer[f - sdd + see] == 4 || layer[f + see] == 4;
+}
+
 PetscErrorCode SabotStressForces(Sabot s, PetscScalar *const u[], const PetscScalar *M, PetscReal dt)
 {
   const SabotBox &b = s->box;
@@ -93,10 +100,7 @@ PetscErrorCode SabotStressForces(Sabot s, PetscScalar *const u[], const PetscSca
   if (s->slide.layer && s->slide.on) PetscCall(VecGetArrayRead(s->slide.layer, &layer));
   /* a corner touching a slip-layer cell carries no shear (else the slip layer, one cell wide, would
      still pass half the shear of its neighbours through the corner means) */
-  auto open = [&](PetscInt f, PetscInt sdd, PetscInt see) -> PetscReal {
-    if (!layer) return 1.0;
-    return (layer[f - sdd] == 4 || layer[f] == 4 || layer[f - sdd + see] == 4 || layer[f + see] == 4) ? 0.0 : 1.0;
-  };
+  auto open = [&](PetscInt f, PetscInt sdd, PetscInt see) -> PetscReal { return (layer && SlipCorner(layer, f, sdd, see)) ? 0.0 : 1.0; };
   SabotOwnedRange(b, lo, hi);
   for (PetscInt d = 0; d < dim; d++) {
     const PetscInt st = b.st[d];
@@ -212,10 +216,7 @@ PetscErrorCode SabotStrainRates(Sabot s, PetscReal alpha)
         for (PetscInt a = 0; a < 2; a++)     /* d-face: low (a = 0) or high */
           for (PetscInt c = 0; c < 2; c++) { /* e-face: low (c = 0) or high */
             const PetscInt  od = o + a * sd, oe = o + c * se;
-            if (layer && layer[o] != 4) {
-              const PetscInt oc = o + (a - 1) * sd + (c - 1) * se; /* the corner's low cell */
-              if (layer[oc] == 4 || layer[oc + sd] == 4 || layer[oc + se] == 4 || layer[oc + sd + se] == 4) continue;
-            }
+            if (layer && layer[o] != 4 && SlipCorner(layer, o + a * sd + (c - 1) * se, sd, se)) continue;
             wc += 0.25;
             /* du_d/dx_e at the corner: the d-face values of the two cells across the e-face */
             const PetscInt  p1 = od + c * se, p0 = od + (c - 1) * se, q1 = oe + a * sd, q0 = oe + (a - 1) * sd;
@@ -277,10 +278,7 @@ PetscErrorCode SabotStressWork(Sabot s, PetscReal dt)
   PetscCall(SabotMatStateGet(s, &ms));
   const PetscScalar *layer = NULL;
   if (s->slide.layer && s->slide.on) PetscCall(VecGetArrayRead(s->slide.layer, &layer));
-  auto open = [&](PetscInt f, PetscInt sdd, PetscInt see) -> PetscReal { /* as in SabotStressForces */
-    if (!layer) return 1.0;
-    return (layer[f - sdd] == 4 || layer[f] == 4 || layer[f - sdd + see] == 4 || layer[f + see] == 4) ? 0.0 : 1.0;
-  };
+  auto open = [&](PetscInt f, PetscInt sdd, PetscInt see) -> PetscReal { return (layer && SlipCorner(layer, f, sdd, see)) ? 0.0 : 1.0; }; /* as in SabotStressForces */
   /* is d-face slot f (d-index id) driven, and its weighted time-centred velocity (0 if not) */
   auto drive = [&](PetscInt d, PetscInt f, PetscInt id) -> PetscReal {
     const SabotAxis &ax = s->axis[d];
