@@ -231,7 +231,7 @@ PETSC_INTERN PetscErrorCode SabotOutputSetUp(Sabot);
 PETSC_INTERN PetscErrorCode SabotOutputWrite(Sabot, PetscBool final_state);
 PETSC_INTERN PetscErrorCode SabotOutputFinalize(Sabot);
 PETSC_INTERN PetscErrorCode SabotHistoryWrite(Sabot);
-PETSC_INTERN PetscErrorCode SabotTrack(Sabot, PetscReal *nose, PetscReal *tail, PetscReal *velocity, PetscReal *mass);
+PETSC_INTERN PetscErrorCode SabotTrack(Sabot, PetscReal *nose, PetscReal *tail, PetscReal *velocity, PetscReal *mass, PetscReal c[3], PetscReal vc[3], PetscReal omega[3]);
 PETSC_INTERN PetscErrorCode SabotGlobalSums(Sabot, PetscReal *mass, PetscReal mom[3], PetscReal *ke, PetscReal *ie, PetscReal permat[]);
 
 /* Face measure of the d-face in slot (i,j,k): fa_d times the cell measures of the other directions. */

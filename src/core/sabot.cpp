@@ -300,7 +300,7 @@ PetscErrorCode SabotSolve(Sabot s)
     if (s->step % s->history_interval == 0) PetscCall(SabotHistoryWrite(s));
     if (s->stop_velocity >= 0) {
       PetscReal nose, tail, vel, mass;
-      PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass));
+      PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass, NULL, NULL, NULL));
       if (nose - s->track_surface > 0) s->track_started = PETSC_TRUE;
       const PetscBool through = (PetscBool)(s->track_exit > s->track_surface && tail > s->track_exit);
       if (s->track_started && (vel < s->stop_velocity || through)) {
@@ -316,7 +316,7 @@ PetscErrorCode SabotSolve(Sabot s)
   if (s->step % s->history_interval != 0) PetscCall(SabotHistoryWrite(s));
   if (s->track >= 0) {
     PetscReal nose, tail, vel, mass;
-    PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass));
+    PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass, NULL, NULL, NULL));
     PetscCall(PetscPrintf(s->comm, "sabot: penetrator %s: depth of penetration %.6g m (nose at %.6g m along the flight direction), velocity %.6g m/s, mass %.6g kg, length %.6g m\n", s->track_name, (double)(nose - s->track_surface), (double)nose, (double)vel, (double)mass, (double)(nose - tail)));
   }
   PetscCall(SabotOutputWrite(s, PETSC_TRUE));

@@ -437,14 +437,26 @@ PetscErrorCode SabotGlobalSums(Sabot s, PetscReal *mass, PetscReal mom[3], Petsc
 /* The tracked penetrator: its leading and trailing extent along the flight direction (cells more
    than half full of it, plus half a cell), the velocity of its centre of mass along that direction
    and its mass. In r-z the material's volumes carry 2 pi r, so the centre-of-mass velocity is that of
-   the body. One MAX/MIN and one SUM reduction; the extents are exact, the sums are not bitwise. */
-PetscErrorCode SabotTrack(Sabot s, PetscReal *nose, PetscReal *tail, PetscReal *vel, PetscReal *mass)
+   the body. One MAX/MIN and one SUM reduction; the extents are exact, the sums are not bitwise.
+   Given c, vc and omega (else NULL), also its rigid-body motion: centre of mass c, its velocity V, and the angular
+   velocity about c, each component omega_a = L_a / I_aa, with L = sum m (x - c) x v and I_aa the
+   moment of inertia about the axis a through c (cells as uniform bricks: each adds its own
+   m (dx_b^2 + dx_c^2) / 12). Exact for a rigid body spinning about a principal axis; for a sphere about
+   any axis. Cells holding the material count with its mass vf rho V and the cell-centre velocity.
+   The same pass sums the raw moments (m, m x, m v, m x x, m x v) for one more SUM reduction; they
+   are shifted to c afterwards (parallel-axis theorem). On a half grid with a symmetry plane normal to
+   axis a, the columns of the mirrored body are c and V in the plane and omega_a; the others are the
+   half body's. In r-z the body lies on the axis and does not spin: c_r = V_r = omega = 0. */
+PetscErrorCode SabotTrack(Sabot s, PetscReal *nose, PetscReal *tail, PetscReal *vel, PetscReal *mass, PetscReal c[3], PetscReal vc[3], PetscReal omega[3])
 {
   const SabotBox &b = s->box;
   const PetscInt  m = s->track, dim = s->dim, g = SABOT_GHOST;
+  const PetscBool motion = (PetscBool)(c && vc && omega);
   PetscInt        lo[3], hi[3];
   const PetscScalar *vf, *rho, *V, *u[3];
   PetscReal ext[2] = {-PETSC_MAX_REAL, -PETSC_MAX_REAL}, sum[2] = {0, 0}, gext[2], gsum[2];
+  /* raw moments: [0] m, [1..3] m x, [4..6] m v, [7..15] m x_a x_b, [16..24] m x_a v_b, [25..27] m dx_a^2 / 12 */
+  PetscReal loc[28] = {0}, glob[28];
 
   PetscFunctionBegin;
   PetscCall(VecGetArrayRead(s->f.vf[m], &vf));
@@ -455,17 +467,30 @@ PetscErrorCode SabotTrack(Sabot s, PetscReal *nose, PetscReal *tail, PetscReal *
   SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
     const PetscInt I[3] = {i, j, k};
     const PetscReal M   = vf[o] * rho[o] * V[o];
-    PetscReal       x = 0, half = 0, v = 0;
+    PetscReal       x = 0, half = 0, v = 0, xa[3] = {0, 0, 0}, va[3] = {0, 0, 0};
     for (PetscInt d = 0; d < dim; d++) {
-      x += s->axis[d].xc[I[d] + g] * s->track_dir[d];
+      xa[d] = s->axis[d].xc[I[d] + g];
+      va[d] = 0.5 * (u[d][o] + u[d][o + b.st[d]]);
+      x += xa[d] * s->track_dir[d];
       half += 0.5 * s->axis[d].dx[I[d] + g] * PetscAbsReal(s->track_dir[d]);
-      v += 0.5 * (u[d][o] + u[d][o + b.st[d]]) * s->track_dir[d];
+      v += va[d] * s->track_dir[d];
     }
     sum[0] += M;
     sum[1] += M * v;
     if (vf[o] > 0.5) {
       ext[0] = PetscMax(ext[0], x + half);
       ext[1] = PetscMax(ext[1], -(x - half));
+    }
+    if (!motion || M <= 0) return;
+    for (PetscInt d = 0; d < dim; d++) loc[25 + d] += M * PetscSqr(s->axis[d].dx[I[d] + g]) / 12;
+    loc[0] += M;
+    for (PetscInt a = 0; a < 3; a++) {
+      loc[1 + a] += M * xa[a];
+      loc[4 + a] += M * va[a];
+      for (PetscInt e = 0; e < 3; e++) {
+        loc[7 + 3 * a + e] += M * xa[a] * xa[e];
+        loc[16 + 3 * a + e] += M * xa[a] * va[e];
+      }
     }
   });
   PetscCall(VecRestoreArrayRead(s->f.vf[m], &vf));
@@ -478,57 +503,7 @@ PetscErrorCode SabotTrack(Sabot s, PetscReal *nose, PetscReal *tail, PetscReal *
   *tail = -gext[1];
   *mass = gsum[0];
   *vel  = gsum[0] > 0 ? gsum[1] / gsum[0] : 0;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/* The tracked material's rigid-body motion: centre of mass c, its velocity V, and the angular
-   velocity about c, each component omega_a = L_a / I_aa, with L = sum m (x - c) x v and I_aa the
-   moment of inertia about the axis a through c (cells as uniform bricks: each adds its own
-   m (dx_b^2 + dx_c^2) / 12). Exact for a rigid body spinning about a principal axis; for a sphere about
-   any axis. Cells holding the material count with its mass vf rho V and the cell-centre velocity.
-   One pass of raw moments (sum m, m x, m v, m x x, m x v) and one SUM reduction; the moments are
-   shifted to c afterwards (parallel-axis theorem). On a half grid with a symmetry plane normal to
-   axis a, the columns of the mirrored body are c and V in the plane and omega_a; the others are the
-   half body's. In r-z the body lies on the axis and does not spin: c_r = V_r = omega = 0. */
-static PetscErrorCode SabotTrackMotion(Sabot s, PetscReal c[3], PetscReal vc[3], PetscReal omega[3])
-{
-  const SabotBox &b = s->box;
-  const PetscInt  m = s->track, dim = s->dim, g = SABOT_GHOST;
-  PetscInt        lo[3], hi[3];
-  const PetscScalar *vf, *rho, *V, *u[3];
-  /* [0] m, [1..3] m x, [4..6] m v, [7..15] m x_a x_b, [16..24] m x_a v_b, [25..27] m dx_a^2 / 12 */
-  PetscReal loc[28] = {0}, glob[28];
-
-  PetscFunctionBegin;
-  PetscCall(VecGetArrayRead(s->f.vf[m], &vf));
-  PetscCall(VecGetArrayRead(s->f.rho[m], &rho));
-  PetscCall(VecGetArrayRead(s->f.vol, &V));
-  for (PetscInt d = 0; d < dim; d++) PetscCall(VecGetArrayRead(s->f.u[d], &u[d]));
-  SabotOwnedRange(b, lo, hi);
-  SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
-    const PetscInt  I[3] = {i, j, k};
-    const PetscReal M    = vf[o] * rho[o] * V[o];
-    PetscReal       x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
-    if (M <= 0) return;
-    for (PetscInt d = 0; d < dim; d++) {
-      x[d] = s->axis[d].xc[I[d] + g];
-      v[d] = 0.5 * (u[d][o] + u[d][o + b.st[d]]);
-      loc[25 + d] += M * PetscSqr(s->axis[d].dx[I[d] + g]) / 12;
-    }
-    loc[0] += M;
-    for (PetscInt a = 0; a < 3; a++) {
-      loc[1 + a] += M * x[a];
-      loc[4 + a] += M * v[a];
-      for (PetscInt e = 0; e < 3; e++) {
-        loc[7 + 3 * a + e] += M * x[a] * x[e];
-        loc[16 + 3 * a + e] += M * x[a] * v[e];
-      }
-    }
-  });
-  PetscCall(VecRestoreArrayRead(s->f.vf[m], &vf));
-  PetscCall(VecRestoreArrayRead(s->f.rho[m], &rho));
-  PetscCall(VecRestoreArrayRead(s->f.vol, &V));
-  for (PetscInt d = 0; d < dim; d++) PetscCall(VecRestoreArrayRead(s->f.u[d], &u[d]));
+  if (!motion) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(MPIU_Allreduce(loc, glob, 28, MPIU_REAL, MPIU_SUM, s->comm));
   const PetscReal M = glob[0];
   PetscReal       S[3][3], L[3][3]; /* second moments about c: sum m x'_a x'_b, sum m x'_a v'_b */
@@ -566,10 +541,9 @@ PetscErrorCode SabotHistoryWrite(Sabot s)
   for (PetscInt m = 0; m < 2 * (PetscInt)s->mat.size(); m++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)permat[m]));
   if (s->track >= 0) {
     PetscReal nose, tail, vel, mass;
-    PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass));
     PetscReal c[3], vc[3], omega[3];
+    PetscCall(SabotTrack(s, &nose, &tail, &vel, &mass, c, vc, omega));
     PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g,%.17g,%.17g,%.17g,%.17g", (double)nose, (double)(nose - s->track_surface), (double)vel, (double)mass, (double)(nose - tail)));
-    PetscCall(SabotTrackMotion(s, c, vc, omega));
     for (PetscInt a = 0; a < 3; a++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)c[a]));
     for (PetscInt a = 0; a < 3; a++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)vc[a]));
     for (PetscInt a = 0; a < 3; a++) PetscCall(PetscFPrintf(s->comm, s->history, ",%.17g", (double)omega[a]));
