@@ -11,6 +11,7 @@ typedef struct _p_SabotEOS *SabotEOS;
 #define SABOTEOSSTIFFENEDGAS "stiffened_gas"
 #define SABOTEOSMIEGRUNEISEN "mie_gruneisen"
 #define SABOTEOSLINEARELASTIC "linear_elastic"
+#define SABOTEOSPOLYNOMIAL   "polynomial"     /* JH-2: K1 mu + K2 mu^2 + K3 mu^3 (+ Gamma0 rho0 e) */
 
 PETSC_EXTERN PetscFunctionList SabotEOSList;
 PETSC_EXTERN PetscErrorCode SabotEOSRegister(const char[], PetscErrorCode (*)(SabotEOS));
@@ -32,3 +33,5 @@ PETSC_EXTERN PetscErrorCode SabotEOSGetReferenceDensity(SabotEOS, PetscReal *);
 /* Specific internal energy that gives pressure p at density rho (inverts p(rho, e)).
    Errors (PETSC_ERR_USER_INPUT) when p does not depend on e for this model. */
 PETSC_EXTERN PetscErrorCode SabotEOSSolveEnergy(SabotEOS, PetscReal rho, PetscReal p, PetscReal *sie);
+/* K1 (Pa) of a polynomial EOS, the stiffness the JH-2 bulking pressure uses; 0 for any other type. */
+PETSC_EXTERN PetscErrorCode SabotEOSPolynomialGetK1(SabotEOS, PetscReal *);

@@ -244,6 +244,118 @@ TEST(LinearElastic, PressureSoundSpeedAndChecks)
   EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
 }
 
+/* Polynomial (JH-2) EOS. Illustrative coefficients of a ceramic's magnitude, NOT a cited material:
+   K2 < 0 with K3 > 0 exercises the allowed softening (K2^2 = 1e22 < 3 K1 K3 = 3e23 Pa^2). */
+const Options kPoly = {
+  {"eos_type",   "polynomial"},
+  {"eos_rho0",   "3000"      },
+  {"eos_K1",     "200e9"     },
+  {"eos_K2",     "-100e9"    },
+  {"eos_K3",     "500e9"     },
+  {"eos_gamma0", "1.2"       },
+};
+const PetscReal kPolyRho0 = 3000, kPolyK1 = 200e9, kPolyK2 = -100e9, kPolyK3 = 500e9, kPolyG0 = 1.2;
+
+TEST(Polynomial, PressureClosedFormInCompressionAndTension)
+{
+  SabotEOS eos;
+  EXPECT_PETSC_OK(CreateFromOptions("po1_", kPoly, &eos));
+  const PetscReal rho0 = kPolyRho0, K1 = kPolyK1, K2 = kPolyK2, K3 = kPolyK3, g0 = kPolyG0;
+  for (PetscReal mu : {0.01, 0.1, 0.35, 1.0}) {
+    for (PetscReal e : {0.0, 3e5}) {
+      PetscReal p, cs;
+      Eval(eos, rho0 * (1 + mu), e, &p, &cs);
+      const PetscReal pex = K1 * mu + K2 * mu * mu + K3 * mu * mu * mu + g0 * rho0 * e;
+      EXPECT_LT(RelErr(p, pex), 1e-12) << "mu=" << mu << " e=" << e;
+      const PetscReal rho = rho0 * (1 + mu), c2 = (K1 + 2 * K2 * mu + 3 * K3 * mu * mu) / rho0 + pex * g0 * rho0 / (rho * rho);
+      EXPECT_LT(RelErr(cs * cs, c2), 1e-12) << "mu=" << mu;
+    }
+  }
+  /* tension: the linear branch only (K2, K3 do not act) */
+  for (PetscReal mu : {-0.001, -0.05}) {
+    PetscReal p, cs;
+    const PetscReal e = 1e4, rho = rho0 * (1 + mu);
+    Eval(eos, rho, e, &p, &cs);
+    EXPECT_LT(RelErr(p, K1 * mu + g0 * rho0 * e), 1e-12) << "mu=" << mu;
+    EXPECT_LT(RelErr(cs * cs, K1 / rho0 + p * g0 * rho0 / (rho * rho)), 1e-12) << "mu=" << mu;
+  }
+  /* reference state: p = 0 and c = sqrt(K1 / rho0) exactly */
+  PetscReal p, cs, r0;
+  Eval(eos, rho0, 0.0, &p, &cs);
+  EXPECT_EQ(p, 0.0);
+  EXPECT_LT(RelErr(cs, std::sqrt(K1 / rho0)), 1e-15);
+  EXPECT_PETSC_OK(SabotEOSGetReferenceDensity(eos, &r0));
+  EXPECT_EQ(r0, rho0);
+  PetscReal K1got;
+  EXPECT_PETSC_OK(SabotEOSPolynomialGetK1(eos, &K1got));
+  EXPECT_EQ(K1got, K1);
+  const std::string v = ViewToString(eos);
+  EXPECT_NE(v.find("K1 = 2e+11 Pa, K2 = -1e+11 Pa, K3 = 5e+11 Pa"), std::string::npos) << v;
+  /* deep tension at e = 0: c^2 = (K1/rho0)(1 + Gamma0 mu rho0^2/rho^2) < 0 at mu = -0.8 -> floored at 1e-3 sqrt(K1/rho0) */
+  Eval(eos, 0.2 * rho0, 0.0, &p, &cs);
+  EXPECT_LT(RelErr(cs, 1e-3 * std::sqrt(K1 / rho0)), 1e-12);
+  EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+
+  /* K2 = K3 = Gamma0 = 0 by default: the linear elastic EOS with K = K1, bitwise the same p here */
+  EXPECT_PETSC_OK(CreateFromOptions("po2_", {{"eos_type", "polynomial"}, {"eos_rho0", "3000"}, {"eos_K1", "200e9"}}, &eos));
+  Eval(eos, 3030.0, 1e5, &p, &cs);
+  EXPECT_LT(RelErr(p, 200e9 * 0.01), 1e-12);
+  EXPECT_LT(RelErr(cs, std::sqrt(200e9 / 3000)), 1e-14);
+  /* Gamma0 = 0: p does not depend on e, SolveEnergy refuses as for linear_elastic */
+  PetscReal e;
+  EXPECT_EQ(Quietly([&] { return SabotEOSSolveEnergy(eos, 3030.0, 1e9, &e); }), PETSC_ERR_USER_INPUT);
+  EXPECT_NE(g_error_message.find("independent of the internal energy"), std::string::npos) << g_error_message;
+  EXPECT_NE(g_error_message.find("-po2_eos_type"), std::string::npos) << g_error_message;
+  EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+
+  /* other models have no K1 */
+  EXPECT_PETSC_OK(CreateFromOptions("po3_", kCopper, &eos));
+  EXPECT_PETSC_OK(SabotEOSPolynomialGetK1(eos, &K1got));
+  EXPECT_EQ(K1got, 0.0);
+  EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+}
+
+/* With K2 < 0 allowed only for K2^2 < 3 K1 K3, dp/dmu > 0 for every mu >= 0: the sound speed at e = 0
+   stays above the floor on a fine scan through the stiffness minimum (mu* = -K2/(3 K3) = 0.0667). */
+TEST(Polynomial, SoundSpeedStaysRealInCompression)
+{
+  SabotEOS eos;
+  EXPECT_PETSC_OK(CreateFromOptions("po4_", kPoly, &eos));
+  const PetscReal rho0 = kPolyRho0, K1 = kPolyK1, K2 = kPolyK2, K3 = kPolyK3;
+  const PetscReal c2min = (K1 - K2 * K2 / (3 * K3)) / rho0; /* the cold stiffness at mu*, over rho0 */
+  PetscReal       pprev = -1;
+  for (int k = 0; k <= 400; ++k) {
+    const PetscReal mu = 0.5 * k / 400.0;
+    PetscReal       p, cs;
+    Eval(eos, rho0 * (1 + mu), 0.0, &p, &cs);
+    EXPECT_GE(cs * cs, c2min * (1 - 1e-12)) << "mu=" << mu;
+    EXPECT_GT(p, pprev) << "mu=" << mu; /* p rises monotonically */
+    pprev = p;
+  }
+  EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+}
+
+TEST(Polynomial, OptionErrors)
+{
+  SabotEOS eos;
+  const std::vector<std::pair<Options, std::vector<std::string>>> cases = {
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "3000"}},                                                  {"Missing required option -pe_eos_K1"}         },
+    {{{"eos_type", "polynomial"}, {"eos_K1", "200e9"}},                                                   {"Missing required option -pe_eos_rho0"}       },
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "0"}, {"eos_K1", "200e9"}},                                {"-pe_eos_rho0", "must be > 0, got 0"}         },
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "3000"}, {"eos_K1", "-1e9"}},                              {"-pe_eos_K1", "must be > 0, got -1e+09"}      },
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "3000"}, {"eos_K1", "200e9"}, {"eos_K3", "-1e9"}},         {"-pe_eos_K3", "must be >= 0", "sound speed"}  },
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "3000"}, {"eos_K1", "200e9"}, {"eos_K2", "-100e9"}},       {"-pe_eos_K2", "K2^2 < 3 K1 K3", "-pe_eos_K3"} },
+    /* the boundary K2^2 = 3 K1 K3 (dp/dmu = 0 at mu = 1/3) is refused */
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "3000"}, {"eos_K1", "300e9"}, {"eos_K2", "-300e9"}, {"eos_K3", "100e9"}}, {"-pe_eos_K2", "K2^2 < 3 K1 K3"}},
+    {{{"eos_type", "polynomial"}, {"eos_rho0", "3000"}, {"eos_K1", "200e9"}, {"eos_gamma0", "-0.5"}},     {"-pe_eos_gamma0", "must be >= 0"}             },
+  };
+  for (const auto &c : cases) {
+    EXPECT_EQ(CreateFromOptions("pe_", c.first, &eos), PETSC_ERR_USER_INPUT);
+    for (const auto &m : c.second) EXPECT_NE(g_error_message.find(m), std::string::npos) << "want '" << m << "' in: " << g_error_message;
+    EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+  }
+}
+
 TEST(AllModels, SoundSpeedMatchesIsentropeFiniteDifference)
 {
   SabotEOS eos;
@@ -269,6 +381,12 @@ TEST(AllModels, SoundSpeedMatchesIsentropeFiniteDifference)
   CheckSoundSpeedFD(eos, 2750.0, 1e5);
   CheckSoundSpeedFD(eos, 2650.0, 1e4);
   EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+
+  EXPECT_PETSC_OK(CreateFromOptions("fd5_", kPoly, &eos));
+  CheckSoundSpeedFD(eos, 1.02 * kPolyRho0, 1e5);                          /* compression, before the stiffness minimum */
+  CheckSoundSpeedFD(eos, 1.3 * kPolyRho0, 5e5);                           /* well past it, K3 dominant */
+  CheckSoundSpeedFD(eos, 0.98 * kPolyRho0, 1e4);                          /* tension branch */
+  EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
 }
 
 TEST(AllModels, SolveEnergyInvertsPressure)
@@ -287,6 +405,10 @@ TEST(AllModels, SolveEnergyInvertsPressure)
   EXPECT_PETSC_OK(CreateFromOptions("se4_", {{"eos_type", "linear_elastic"}, {"eos_rho0", "2700"}, {"eos_bulk_modulus", "7.6e10"}, {"eos_gamma0", "2.0"}}, &eos));
   CheckSolveEnergy(eos, 2750.0, 1e5);
   EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
+  EXPECT_PETSC_OK(CreateFromOptions("se5_", kPoly, &eos));
+  CheckSolveEnergy(eos, 1.2 * kPolyRho0, 2e5); /* compression */
+  CheckSolveEnergy(eos, 0.97 * kPolyRho0, 5e3); /* tension */
+  EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
 }
 
 TEST(Registry, UnknownTypeListsRegisteredNames)
@@ -295,7 +417,7 @@ TEST(Registry, UnknownTypeListsRegisteredNames)
   EXPECT_EQ(CreateFromOptions("t1_", {{"eos_type", "no_such_eos"}}, &eos), PETSC_ERR_USER_INPUT);
   EXPECT_NE(g_error_message.find("no_such_eos"), std::string::npos) << g_error_message;
   EXPECT_NE(g_error_message.find("-t1_eos_type"), std::string::npos) << g_error_message;
-  for (const char *name : {SABOTEOSIDEALGAS, SABOTEOSSTIFFENEDGAS, SABOTEOSMIEGRUNEISEN, SABOTEOSLINEARELASTIC}) EXPECT_NE(g_error_message.find(name), std::string::npos) << name << " not in: " << g_error_message;
+  for (const char *name : {SABOTEOSIDEALGAS, SABOTEOSSTIFFENEDGAS, SABOTEOSMIEGRUNEISEN, SABOTEOSLINEARELASTIC, SABOTEOSPOLYNOMIAL}) EXPECT_NE(g_error_message.find(name), std::string::npos) << name << " not in: " << g_error_message;
   EXPECT_PETSC_OK(SabotEOSDestroy(&eos));
 }
 

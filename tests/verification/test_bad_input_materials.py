@@ -23,7 +23,10 @@ time-series output requested. Each case changes one thing:
   * inconsistent material parameters: Mie-Gruneisen -cu_eos_c0 -3940 (names -cu_eos_c0 and "> 0"),
     -cu_eos_s -1.489 (names -cu_eos_s and ">= 0"), -cu_eos_rho0 0 (names -cu_eos_rho0 and "> 0");
     stiffened gas -air_eos_type stiffened_gas with -air_eos_p_inf -1e5 (names -air_eos_p_inf and
-    ">= 0") and with -air_eos_gamma 1 (names -air_eos_gamma and "> 1").
+    ">= 0") and with -air_eos_gamma 1 (names -air_eos_gamma and "> 1"); the polynomial (JH-2) EOS
+    -cu_eos_type polynomial without -cu_eos_K1, with -cu_eos_K3 -1e9 (names -cu_eos_K3 and ">= 0")
+    and with -cu_eos_K2 -1e11 and no K3 (names -cu_eos_K2 and the condition K2^2 < 3 K1 K3 that
+    keeps the sound speed real).
   * the unknown-material case also on 2 ranks (every rank must stop, not hang or crash).
 Run: cd /work/main && SABOT=build/sabot /usr/bin/python3 tests/verification/test_bad_input_materials.py
 """
@@ -98,5 +101,9 @@ bad("sg_negative_p_inf", ["-air_eos_type", "stiffened_gas", "-air_eos_gamma", "1
     ["-air_eos_p_inf", ">= 0"])
 bad("sg_gamma_one", ["-air_eos_type", "stiffened_gas", "-air_eos_gamma", "1", "-air_eos_p_inf", "0"],
     ["-air_eos_gamma", "> 1"])
+bad("poly_no_K1", ["-cu_eos_type", "polynomial"], ["Missing required option -cu_eos_K1"])
+bad("poly_negative_K3", ["-cu_eos_type", "polynomial", "-cu_eos_K1", "140e9", "-cu_eos_K3", "-1e9"], ["-cu_eos_K3", ">= 0"])
+bad("poly_K2_too_negative", ["-cu_eos_type", "polynomial", "-cu_eos_K1", "140e9", "-cu_eos_K2", "-1e11"],
+    ["-cu_eos_K2", "K2^2 < 3 K1 K3", "sound speed"])
 print(f"  runtime {time.time() - T0:.1f} s")
 C.finish()

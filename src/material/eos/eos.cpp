@@ -8,6 +8,7 @@ PETSC_EXTERN PetscErrorCode SabotEOSCreate_IdealGas(SabotEOS);
 PETSC_EXTERN PetscErrorCode SabotEOSCreate_StiffenedGas(SabotEOS);
 PETSC_EXTERN PetscErrorCode SabotEOSCreate_MieGruneisen(SabotEOS);
 PETSC_EXTERN PetscErrorCode SabotEOSCreate_LinearElastic(SabotEOS);
+PETSC_EXTERN PetscErrorCode SabotEOSCreate_Polynomial(SabotEOS);
 
 PetscErrorCode SabotEOSRegister(const char name[], PetscErrorCode (*create)(SabotEOS))
 {
@@ -25,6 +26,7 @@ PetscErrorCode SabotEOSRegisterAll(void)
   PetscCall(SabotEOSRegister(SABOTEOSSTIFFENEDGAS, SabotEOSCreate_StiffenedGas));
   PetscCall(SabotEOSRegister(SABOTEOSMIEGRUNEISEN, SabotEOSCreate_MieGruneisen));
   PetscCall(SabotEOSRegister(SABOTEOSLINEARELASTIC, SabotEOSCreate_LinearElastic));
+  PetscCall(SabotEOSRegister(SABOTEOSPOLYNOMIAL, SabotEOSCreate_Polynomial));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
