@@ -71,6 +71,8 @@ struct SabotMaterial {
   PetscReal     Hk = 0;   /* kinematic hardening modulus of the back stress, Pa (0: none) */
   PetscReal     rho0 = 0; /* reference density for void insertion at failure, kg/m^3 */
   PetscReal     density_scale = 1; /* seed EQ 1: the material is heavier by this factor, its EOS sees rho / scale */
+  PetscReal     jh_beta = 0; /* JH-2 bulking fraction (-<m>_jh_beta; 0: none, no Delta p field) */
+  PetscReal     K1 = 0;      /* the polynomial EOS's K1 that the bulking uses, Pa */
   PetscReal   cv  = 0;   /* specific heat, J/(kg K); 0: no temperature */
   PetscReal   T0  = 298; /* temperature at sie = 0, K */
 };
@@ -118,6 +120,7 @@ struct SabotFields {
   std::vector<Vec> vf, rho, sie, pm, csm; /* per material: volume fraction, density kg/m^3, sie J/kg, pressure Pa, sound speed m/s */
   std::vector<Vec> share;                 /* per material: its share of the cell's Lagrangian volume change (the rest goes to void) */
   std::vector<Vec> eqps, dmg;             /* per material: equivalent plastic strain, damage in [0,1] (ride with the material's mass) */
+  std::vector<Vec> bulk;                  /* per material: JH-2 bulking pressure Delta p, Pa, added to its EOS pressure (rides with its mass); NULL unless -<m>_jh_beta > 0 */
   Vec s[6] = {NULL, NULL, NULL, NULL, NULL, NULL};  /* cell deviatoric stress xx, yy, zz (hoop in r-z), xy, yz, zx, Pa; NULL if absent */
   Vec alpha[6] = {NULL, NULL, NULL, NULL, NULL, NULL}; /* cell back stress (kinematic hardening), as s; NULL unless some material has -kinematic_hardening */
   Vec stretch[6] = {NULL, NULL, NULL, NULL, NULL, NULL}; /* cell left stretch less the identity, V - I (dimensionless), as s; NULL unless -sabot_stress_rate green_naghdi (2D, 3D) */

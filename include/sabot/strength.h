@@ -43,6 +43,16 @@ PETSC_EXTERN PetscErrorCode SabotStrengthEvaluate(SabotStrength, PetscInt n, con
 /* Models with their own damage (johnson_holmquist) advance it from the plastic strain increment;
    a no-op for the others. */
 PETSC_EXTERN PetscErrorCode SabotStrengthUpdateDamage(SabotStrength, PetscInt n, const SabotStrengthState *, const PetscReal deqps[], PetscReal damage[]);
+/* JH-2 bulking (Johnson & Holmquist 1994, AIP Conf. Proc. 309, 981): the share beta
+   (-<prefix>jh_beta, in [0, 1]; SabotStrengthGetBulkingFraction gives 0 for every other model) of
+   the elastic energy U = Y^2/(6 G) that a damage step releases becomes a pressure increment dp:
+     dU = U(Y at state->damage) - U(Y at damage_new), Y the model's strength at the cell's state,
+     dp <- -K1 mu + sqrt((K1 mu + dp)^2 + 2 beta K1 dU)    where dU > 0 (else dp is kept),
+   i.e. (K1 mu + dp)^2 / (2 K1), the energy of the linear pressure, rises by beta dU; dp never
+   falls. K1 (Pa) is the polynomial EOS's, mu[i] = rho/rho0 - 1, dp[i] in/out (Pa). A no-op for
+   models without bulking or with beta = 0. No allocation, no MPI. */
+PETSC_EXTERN PetscErrorCode SabotStrengthGetBulkingFraction(SabotStrength, PetscReal *);
+PETSC_EXTERN PetscErrorCode SabotStrengthUpdateBulking(SabotStrength, PetscInt n, const SabotStrengthState *, const PetscReal damage_new[], PetscReal K1, const PetscReal mu[], PetscReal dp[]);
 PETSC_EXTERN PetscErrorCode SabotStrengthHasStrength(SabotStrength, PetscBool *);
 /* Linear kinematic hardening modulus H (Pa; 0: none), -<prefix>kinematic_hardening: the back
    stress alpha moves with the plastic strain, d alpha = (2/3) H dep, and the yield surface of the

@@ -10,6 +10,8 @@ struct _SabotStrengthOps {
   PetscErrorCode (*evaluate)(SabotStrength, PetscInt, const SabotStrengthState *, PetscReal[], PetscReal[]);
   /* Optional (NULL: no damage of its own): see SabotStrengthUpdateDamage. */
   PetscErrorCode (*updatedamage)(SabotStrength, PetscInt, const SabotStrengthState *, const PetscReal[], PetscReal[]);
+  /* Optional (NULL: no bulking): see SabotStrengthUpdateBulking. */
+  PetscErrorCode (*updatebulking)(SabotStrength, PetscInt, const SabotStrengthState *, const PetscReal[], PetscReal, const PetscReal[], PetscReal[]);
 };
 
 struct _p_SabotStrength {
@@ -19,6 +21,7 @@ struct _p_SabotStrength {
   struct _SabotStrengthOps ops[1];
   PetscBool                has_strength; /* PETSC_FALSE only for "none" */
   PetscReal                Tmelt;        /* melt temperature the model uses, K (0 if none) */
+  PetscReal                beta;         /* JH-2 bulking fraction the model uses (0 if none) */
   /* The common constant shear modulus -shear_modulus (Pa), read by the models that set uses_G.
      Kept across SetType/SetFromOptions calls: it is a property of the material. */
   PetscBool                uses_G;

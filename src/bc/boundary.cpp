@@ -188,6 +188,7 @@ PetscErrorCode SabotGhostState(Sabot s)
     if (s->strength) {
       PetscCall(SabotGhostCell(s, s->f.eqps[m]));
       PetscCall(SabotGhostCell(s, s->f.dmg[m]));
+      if (s->f.bulk[m]) PetscCall(SabotGhostCell(s, s->f.bulk[m]));
     }
   }
   for (PetscInt c = 0; c < 6; c++)

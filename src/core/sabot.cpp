@@ -234,9 +234,11 @@ PetscErrorCode SabotSetUp(Sabot s)
     const PetscInt ncomp[4] = {0, 3, 4, 6}; /* xx yy zz in 1D; + xy in 2D; all six in 3D */
     s->f.eqps.resize(nm);
     s->f.dmg.resize(nm);
+    s->f.bulk.resize(nm); /* NULL where the material has no JH-2 bulking */
     for (PetscInt m = 0; m < nm; m++) {
       PetscCall(newvec(&s->f.eqps[m]));
       PetscCall(newvec(&s->f.dmg[m]));
+      if (s->mat[m].jh_beta > 0) PetscCall(newvec(&s->f.bulk[m]));
     }
     for (PetscInt c = 0; c < ncomp[dim]; c++) {
       PetscCall(newvec(&s->f.s[c]));
@@ -399,6 +401,7 @@ PetscErrorCode SabotDestroy(Sabot *sp)
   PetscCall(del(s->f.share));
   PetscCall(del(s->f.eqps));
   PetscCall(del(s->f.dmg));
+  PetscCall(del(s->f.bulk));
   for (PetscInt c = 0; c < 6; c++) {
     PetscCall(VecDestroy(&s->f.s[c]));
     PetscCall(VecDestroy(&s->f.alpha[c]));

@@ -216,7 +216,8 @@ static PetscErrorCode RemapMaterials(Sabot s, PetscInt d, const PetscBool remain
     });
     /* the material's state variables ride with its mass (before its mass is updated) */
     if (s->strength) {
-      for (Vec qv : {s->f.eqps[m], s->f.dmg[m]}) {
+      for (Vec qv : {s->f.eqps[m], s->f.dmg[m], s->f.bulk[m]}) {
+        if (!qv) continue; /* no JH-2 bulking pressure */
         PetscScalar       *q;
         const PetscScalar *q0;
         PetscCall(VecCopy(qv, s->f.work[W_KE]));

@@ -3,7 +3,8 @@
      scalars   time, step, dt, dt_prev (time-step growth limit; the step's parity sets the remap's
                sweep order), the boundary-work accumulator of the history, the time-series and
                checkpoint counters, the tracking state;
-     per cell  per material vf, rho, sie, and p, cs from its EOS; with strength eqps and damage;
+     per cell  per material vf, rho, sie, and p, cs from its EOS; with strength eqps and damage
+               (and the JH-2 bulking pressure where -<m>_jh_beta > 0);
                the face velocities u[d] (slot i = face i-1/2, so the owned slots are the faces the
                rank updates; the high boundary face is rebuilt by the boundary condition); the cell
                pressure and sound speed (the time step reads them); the deviator s and the cell
@@ -58,6 +59,7 @@ static std::vector<std::pair<std::string, Vec>> CheckpointFields(Sabot s)
     if (s->strength) {
       f.push_back({"eqps_" + n, s->f.eqps[m]});
       f.push_back({"dmg_" + n, s->f.dmg[m]});
+      if (s->f.bulk[m]) f.push_back({"bulk_" + n, s->f.bulk[m]});
     }
   }
   for (PetscInt d = 0; d < s->dim; d++) f.push_back({std::string("u_") + xyz[d], s->f.u[d]});
@@ -102,6 +104,15 @@ static std::string MaterialList(Sabot s)
   return mats;
 }
 
+/* The materials that carry a JH-2 bulking pressure (-<m>_jh_beta > 0), comma-separated; "" if none. */
+static std::string BulkingList(Sabot s)
+{
+  std::string mats;
+  for (size_t m = 0; m < s->mat.size(); m++)
+    if (s->strength && s->f.bulk[m]) mats += (mats.empty() ? "" : ",") + s->mat[m].name;
+  return mats;
+}
+
 PetscErrorCode SabotCheckpointWrite(Sabot s, const char file[])
 {
   const char *xyz[3] = {"x", "y", "z"};
@@ -127,6 +138,8 @@ PetscErrorCode SabotCheckpointWrite(Sabot s, const char file[])
       PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "kinematic", PETSC_INT, &kinematic));
       const PetscInt stretch = s->f.stretch[0] ? 1 : 0;
       PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "stretch", PETSC_INT, &stretch));
+      const std::string bulking = BulkingList(s); /* only when some material bulks: other checkpoints as before */
+      if (!bulking.empty()) PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bulking", PETSC_STRING, bulking.c_str()));
     }
     for (PetscInt d = 0; d < 3; d++) {
       char name[16];
@@ -242,6 +255,18 @@ PetscErrorCode SabotCheckpointLoad(Sabot s, const char file[])
   PetscCall(PetscViewerHDF5HasAttribute(v, "/", "stretch", &flg));
   if (flg) PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "stretch", PETSC_INT, NULL, &ival));
   PetscCheck((PetscBool)(ival != 0) == (PetscBool)(s->f.stretch[0] != NULL), s->comm, PETSC_ERR_USER_INPUT, "-sabot_restart %s: the checkpoint %s the cells' left stretch V, this problem %s (-sabot_stress_rate green_naghdi must be given in both runs or in neither)", file, ival ? "holds" : "lacks", s->f.stretch[0] ? "needs it" : "does not");
+  {
+    std::string bulking; /* no attribute: no material bulks */
+    PetscCall(PetscViewerHDF5HasAttribute(v, "/", "bulking", &flg));
+    if (flg) {
+      char *str = NULL;
+      PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "bulking", PETSC_STRING, NULL, &str));
+      bulking = str;
+      PetscCall(PetscFree(str));
+    }
+    const std::string mine = BulkingList(s);
+    PetscCheck(bulking == mine, s->comm, PETSC_ERR_USER_INPUT, "-sabot_restart %s: in the checkpoint the materials with a JH-2 bulking pressure are '%s', in this problem '%s' (-<material>_jh_beta > 0 must match)", file, bulking.c_str(), mine.c_str());
+  }
   for (PetscInt d = 0; d < s->dim; d++) {
     const SabotAxis &ax = s->axis[d];
     Vec              c;

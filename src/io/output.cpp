@@ -143,6 +143,7 @@ static PetscErrorCode ComputeField(Sabot s, const std::string &name, Vec out)
       else if (name == "pressure_" + mn) PetscCall(copy(s->f.pm[m]));
       else if (name == "eqps_" + mn) PetscCall(copy(s->f.eqps[m]));
       else if (name == "damage_" + mn) PetscCall(copy(s->f.dmg[m]));
+      else if (name == "bulking_" + mn) PetscCall(copy(s->f.bulk[m]));
     }
   }
   for (PetscInt m = 0; m < nm; m++) {
@@ -171,6 +172,8 @@ static std::vector<std::string> FieldNames(Sabot s)
     names.push_back("von_mises");
     for (auto &m : s->mat)
       for (const char *f : {"eqps_", "damage_"}) names.push_back(f + m.name);
+    for (size_t m = 0; m < s->mat.size(); m++)
+      if (s->f.bulk[m]) names.push_back("bulking_" + s->mat[m].name); /* JH-2 Delta p, Pa */
   }
   if (!s->slide.pairs.empty()) {
     const char *xyz[3] = {"x", "y", "z"};

@@ -13,7 +13,10 @@
      strength-bearing material present (the plastic work is already in the s:D work of the
      Lagrangian step),
      failure: damage per material; a failed material keeps no strength, and in tension void is
-     inserted (it returns to its reference density, so the tension is relieved). */
+     inserted (it returns to its reference density, so the tension is relieved);
+     JH-2 bulking (-<m>_jh_beta > 0): the share beta of the elastic energy the damage step releases
+     raises the material's pressure increment Delta p (SabotStrengthUpdateBulking), which its
+     pressure then includes (SabotEvaluateEOS). */
 #include <sabot/sabotimpl.h>
 #include <sabot/plasticity.h>
 
@@ -24,13 +27,14 @@ PetscErrorCode SabotStressUpdate(Sabot s)
   const PetscReal dt = s->dt;
   PetscScalar    *sd[6] = {NULL, NULL, NULL, NULL, NULL, NULL}, *al[6] = {NULL, NULL, NULL, NULL, NULL, NULL}, *vs[6] = {NULL, NULL, NULL, NULL, NULL, NULL}, *Gc;
   const PetscScalar *D[6] = {NULL, NULL, NULL, NULL, NULL, NULL}, *W[3] = {NULL, NULL, NULL};
-  std::vector<PetscScalar *> vf(nm), rho(nm), sie(nm), pm(nm), eq(nm), dm(nm);
+  std::vector<PetscScalar *> vf(nm), rho(nm), sie(nm), pm(nm), eq(nm), dm(nm), bk(nm, NULL);
   /* row buffers */
   std::vector<PetscReal> Y(nm * nx), G(nm * nx), rr(nx), ee(nx), rate(nx), T(nx), pp(nx), dd(nx), yb(nx), gb(nx);
   std::vector<PetscReal> srow(6 * nx), deq(nx), frate(nx), fT(nx), fp(nx), fdm(nx);
+  std::vector<PetscReal> dm0, bmu, bdp; /* JH-2 bulking: damage before the step, mu, Delta p */
   std::vector<PetscBool> failed(nx);
   std::vector<PetscInt>  idx(nx);
-  PetscBool              any_failure = PETSC_FALSE;
+  PetscBool              any_failure = PETSC_FALSE, any_bulking = PETSC_FALSE;
 
   PetscFunctionBegin;
   if (!s->strength) PetscFunctionReturn(PETSC_SUCCESS);
@@ -54,6 +58,12 @@ PetscErrorCode SabotStressUpdate(Sabot s)
     PetscCall(VecGetArray(s->f.pm[m], &pm[m]));
     PetscCall(VecGetArray(s->f.eqps[m], &eq[m]));
     PetscCall(VecGetArray(s->f.dmg[m], &dm[m]));
+    if (s->f.bulk[m]) {
+      PetscCall(VecGetArray(s->f.bulk[m], &bk[m]));
+      dm0.resize(nx);
+      bmu.resize(nx);
+      bdp.resize(nx);
+    }
   }
   /* equivalent strain rate sqrt(2/3 D':D') of a cell */
   auto eqrate = [&](PetscInt o) {
@@ -194,7 +204,23 @@ PetscErrorCode SabotStressUpdate(Sabot s)
         if (!n) continue;
         if (s->mat[m].has_strength) {
           SabotStrengthState st = {rr.data(), ee.data(), frate.data(), fT.data(), fp.data(), fdm.data()};
+          if (bk[m])
+            for (PetscInt l = 0; l < n; l++) dm0[l] = fdm[l];
           PetscCall(SabotStrengthUpdateDamage(s->mat[m].strength, n, &st, yb.data(), fdm.data()));
+          if (bk[m]) { /* JH-2 bulking from the damage step dm0 -> fdm, at the state the damage saw */
+            const PetscReal r0 = s->mat[m].rho0 * s->mat[m].density_scale; /* the EOS sees rho / scale */
+            for (PetscInt l = 0; l < n; l++) {
+              bmu[l] = rr[l] / r0 - 1.0;
+              bdp[l] = bk[m][o0 + idx[l]];
+            }
+            st.damage = dm0.data();
+            PetscCall(SabotStrengthUpdateBulking(s->mat[m].strength, n, &st, fdm.data(), s->mat[m].K1, bmu.data(), bdp.data()));
+            for (PetscInt l = 0; l < n; l++)
+              if (bdp[l] != bk[m][o0 + idx[l]]) {
+                bk[m][o0 + idx[l]] = bdp[l];
+                any_bulking        = PETSC_TRUE;
+              }
+          }
         }
         for (PetscInt l = 0; l < n; l++) failed[l] = PETSC_FALSE;
         if (s->mat[m].failure) PetscCall(SabotFailureEvaluate(s->mat[m].failure, n, fp.data(), srow.data(), yb.data(), frate.data(), fT.data(), fdm.data(), failed.data()));
@@ -232,8 +258,10 @@ PetscErrorCode SabotStressUpdate(Sabot s)
     PetscCall(VecRestoreArray(s->f.pm[m], &pm[m]));
     PetscCall(VecRestoreArray(s->f.eqps[m], &eq[m]));
     PetscCall(VecRestoreArray(s->f.dmg[m], &dm[m]));
+    if (bk[m]) PetscCall(VecRestoreArray(s->f.bulk[m], &bk[m]));
   }
-  if (any_failure) PetscCall(SabotUpdateEOS(s)); /* pressures of the materials that opened void */
+  /* pressures of the materials that opened void or bulked (rank-local: the EOS update is) */
+  if (any_failure || any_bulking) PetscCall(SabotUpdateEOS(s));
   {
     PetscBool failures = PETSC_FALSE; /* void opened on some rank: the neighbours' ghosts must see it */
     for (auto &m : s->mat)

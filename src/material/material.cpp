@@ -43,6 +43,14 @@ PetscErrorCode SabotMaterialsSetFromOptions(Sabot s)
     if (mat.has_strength) s->strength = PETSC_TRUE;
     PetscCall(SabotStrengthGetKinematicHardening(mat.strength, &mat.Hk));
     if (mat.Hk > 0) s->kinematic = PETSC_TRUE;
+    PetscCall(SabotStrengthGetBulkingFraction(mat.strength, &mat.jh_beta));
+    if (mat.jh_beta > 0) { /* JH-2 bulking: Delta p needs the polynomial EOS's K1 */
+      const char *etype;
+      PetscCall(SabotEOSPolynomialGetK1(mat.eos, &mat.K1));
+      PetscCall(SabotEOSGetType(mat.eos, &etype));
+      PetscCheck(mat.K1 > 0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_beta %g (JH-2 bulking) needs -%seos_type polynomial (its K1), got -%seos_type %s", prefix, (double)mat.jh_beta, prefix, prefix, etype);
+      PetscCheck(s->mixed_cell != SABOT_MIXED_PRESSURE_RELAX, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_beta %g (JH-2 bulking) is not supported with -sabot_mixed_cell pressure_relax (the relaxation does not see the bulking pressure): use equal_strain or compressibility", prefix, (double)mat.jh_beta);
+    }
     {
       const char *ftype;
       PetscBool   none;
@@ -69,7 +77,10 @@ PetscErrorCode SabotMaterialsSetFromOptions(Sabot s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* p (and cs) of material m over the owned cells where it is present, batched a row at a time. */
+/* p (and cs) of material m over the owned cells where it is present, batched a row at a time; p
+   includes the material's JH-2 bulking pressure Delta p where it has one (cs is the EOS's: Delta p
+   does not change with the density at fixed energy; its part in the (p / rho^2) dp/de term of a
+   Gruneisen EOS is left out). */
 PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, const PetscScalar *rho, const PetscScalar *sie, PetscScalar *p, PetscScalar *cs)
 {
   const SabotBox &b = s->box;
@@ -83,9 +94,11 @@ PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, cons
   }
   std::vector<PetscReal> &r = s->eos_rho, &e = s->eos_sie, &pp = s->eos_p, &cc = s->eos_cs;
   std::vector<PetscInt>  &idx = s->eos_idx;
+  const PetscScalar      *dpb = NULL; /* JH-2 bulking pressure, Pa */
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(SABOT_EOS, 0, 0, 0, 0));
+  if ((PetscInt)s->f.bulk.size() > m && s->f.bulk[m]) PetscCall(VecGetArrayRead(s->f.bulk[m], &dpb));
   for (PetscInt k = b.xs[2]; k < b.xs[2] + b.xm[2]; k++)
     for (PetscInt j = b.xs[1]; j < b.xs[1] + b.xm[1]; j++) {
       const PetscInt o0 = b.at(b.xs[0], j, k);
@@ -108,11 +121,14 @@ PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, cons
       PetscCall(SabotEOSEvaluate(s->mat[m].eos, n, r.data(), e.data(), pp.data(), cs ? cc.data() : NULL));
       if (f != 1 && cs)
         for (PetscInt l = 0; l < n; l++) cc[l] /= PetscSqrtReal(f);
+      if (dpb)
+        for (PetscInt l = 0; l < n; l++) pp[l] += dpb[idx[l]];
       for (PetscInt l = 0; l < n; l++) {
         p[idx[l]] = pp[l];
         if (cs) cs[idx[l]] = cc[l];
       }
     }
+  if (dpb) PetscCall(VecRestoreArrayRead(s->f.bulk[m], &dpb));
   PetscCall(PetscLogEventEnd(SABOT_EOS, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

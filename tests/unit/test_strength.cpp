@@ -637,8 +637,111 @@ TEST(JohnsonHolmquist, IntactFracturedAndDamage)
   EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
 }
 
+/* JH-2 bulking along a prescribed damage path at a fixed state (Johnson & Holmquist 1994, eq. 7):
+   each step releases dU = (Y(D_old)^2 - Y(D_new)^2)/(6G) and must raise (K1 mu + dp)^2 by exactly
+   2 beta K1 dU. At a fixed state the dU telescope, so the end of any path from D = 0 to D = 1 is
+   the closed form dp = -K1 mu + sqrt((K1 mu)^2 + 2 beta K1 (Y_i^2 - Y_f^2)/(6G)), whatever the
+   steps. K1 = 200 GPa is illustrative (the polynomial EOS's K1 of a ceramic's magnitude). */
+TEST(JohnsonHolmquist, BulkingEnergyBalanceOnADamagePath)
+{
+  const PetscReal A = 0.96, N = 0.65, B = 0.35, M = 1.0, C = 0.009, T = 0.37e9, HEL = 14.567e9, PHEL = 5.9e9, G = 193e9;
+  const PetscReal sHEL = 1.5 * (HEL - PHEL), Ts = T / PHEL, K1 = 200e9;
+  auto            Yex = [&](PetscReal p, PetscReal rate, PetscReal D) { /* closed form, SFMAX not reached here */
+    const PetscReal Ps = p / PHEL, fr = 1 + C * std::log(std::fmax(rate, 1.0));
+    const PetscReal si = Ps + Ts > 0 ? A * std::pow(Ps + Ts, N) * fr : 0, sf = Ps > 0 ? B * std::pow(Ps, M) * fr : 0;
+    return std::fmax(si - D * (si - sf), 0.0) * sHEL;
+  };
+  for (PetscReal beta : {1.0, 0.4}) {
+    SabotStrength s;
+    PetscReal     b;
+    EXPECT_PETSC_OK(CreateFromOptions("jhb1_", With(kJH, "jh_beta", std::to_string(beta)), &s));
+    EXPECT_PETSC_OK(SabotStrengthGetBulkingFraction(s, &b));
+    EXPECT_EQ(b, beta);
+    /* two cells: compression (mu = 0.01, p = 2 GPa) and tension (mu = -0.0005, p = -0.1 GPa > -T) */
+    const PetscReal p[2] = {2e9, -0.1e9}, rate[2] = {100, 100}, mu[2] = {0.01, -0.0005};
+    for (int nsteps : {1, 7, 50}) {
+      PetscReal dp[2] = {0, 0}, D[2] = {0, 0};
+      for (int k = 1; k <= nsteps; ++k) {
+        const PetscReal    Dn[2] = {(PetscReal)k / nsteps, (PetscReal)k / nsteps}, dp0[2] = {dp[0], dp[1]};
+        SabotStrengthState st    = {NULL, NULL, rate, NULL, p, D};
+        EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 2, &st, Dn, K1, mu, dp));
+        for (int c = 0; c < 2; ++c) {
+          const PetscReal dU = (std::pow(Yex(p[c], rate[c], D[c]), 2) - std::pow(Yex(p[c], rate[c], Dn[c]), 2)) / (6 * G);
+          const PetscReal x0 = K1 * mu[c] + dp0[c], x1 = K1 * mu[c] + dp[c];
+          EXPECT_GT(dU, 0.0);
+          EXPECT_GT(dp[c], dp0[c]) << "dp must grow, cell " << c << " step " << k;
+          /* the energy balance of eq. 7, to round-off in the squares (x1^2 ~ 1e19 Pa^2 here) */
+          EXPECT_LT(std::fabs((x1 * x1 - x0 * x0) - 2 * beta * K1 * dU), 1e-12 * (x1 * x1 + x0 * x0)) << "cell " << c << " step " << k;
+          D[c] = Dn[c];
+        }
+      }
+      for (int c = 0; c < 2; ++c) {
+        const PetscReal Yi = Yex(p[c], rate[c], 0), Yf = Yex(p[c], rate[c], 1);
+        const PetscReal dpex = -K1 * mu[c] + std::sqrt(std::pow(K1 * mu[c], 2) + 2 * beta * K1 * (Yi * Yi - Yf * Yf) / (6 * G));
+        EXPECT_LT(RelErr(dp[c], dpex), 1e-11) << "beta " << beta << " cell " << c << " in " << nsteps << " steps: " << dp[c] << " vs " << dpex;
+      }
+      if (nsteps == 50) printf("  beta %.1f: dp after D 0 -> 1 at p = 2 GPa, mu = 0.01: %.6g Pa; at p = -0.1 GPa, mu = -5e-4: %.6g Pa\n", (double)beta, (double)dp[0], (double)dp[1]);
+    }
+    /* the tension cell: the positive root first cancels K1 mu (the formula's, as published), so
+       dp >= -2 K1 mu there after any damage step */
+    {
+      PetscReal          dp = 0, D0 = 0, D1 = 1e-6;
+      SabotStrengthState st = {NULL, NULL, &rate[1], NULL, &p[1], &D0};
+      EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 1, &st, &D1, K1, &mu[1], &dp));
+      EXPECT_GE(dp, -2 * K1 * mu[1]);
+    }
+    /* no damage growth, or damage that would fall: dp is kept bitwise */
+    {
+      PetscReal          dp[2] = {1.5e8, 2.5e8}, D0[2] = {0.3, 0.3}, Dn[2] = {0.3, 0.2};
+      SabotStrengthState st    = {NULL, NULL, rate, NULL, p, D0};
+      EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 2, &st, Dn, K1, mu, dp));
+      EXPECT_EQ(dp[0], 1.5e8);
+      EXPECT_EQ(dp[1], 2.5e8);
+    }
+    const std::string v = ViewToString(s);
+    EXPECT_NE(v.find("bulking: beta = " + std::string(beta == 1.0 ? "1" : "0.4")), std::string::npos) << v;
+    EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
+  }
+  /* a damaged strength above the intact one (B large, no SFMAX: sigma_f* > sigma_i* at P* = 3) gives
+     dU < 0: no bulking */
+  {
+    SabotStrength s;
+    EXPECT_PETSC_OK(CreateFromOptions("jhb2_", With(With(Without(kJH, "jh_SFMAX"), "jh_B", "3.0"), "jh_beta", "1"), &s));
+    const PetscReal    p = 3 * PHEL, rate = 1, mu = 0.05, D0 = 0, D1 = 0.5;
+    PetscReal          dp = 0;
+    SabotStrengthState st = {NULL, NULL, &rate, NULL, &p, &D0};
+    EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 1, &st, &D1, K1, &mu, &dp));
+    EXPECT_EQ(dp, 0.0);
+    EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
+  }
+  /* beta = 0 (the default, and given explicitly): no bulking at all, dp untouched */
+  for (const Options &o : {kJH, With(kJH, "jh_beta", "0")}) {
+    SabotStrength s;
+    PetscReal     b = -1, dp = 7.0, D0 = 0, D1 = 1;
+    const PetscReal p = 2e9, rate = 100, mu = 0.01;
+    EXPECT_PETSC_OK(CreateFromOptions("jhb3_", o, &s));
+    EXPECT_PETSC_OK(SabotStrengthGetBulkingFraction(s, &b));
+    EXPECT_EQ(b, 0.0);
+    SabotStrengthState st = {NULL, NULL, &rate, NULL, &p, &D0};
+    EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 1, &st, &D1, K1, &mu, &dp));
+    EXPECT_EQ(dp, 7.0);
+    EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
+  }
+  /* other models: no bulking fraction */
+  {
+    SabotStrength s;
+    PetscReal     b = -1;
+    EXPECT_PETSC_OK(CreateFromOptions("jhb4_", {{"strength_type", "elastic_plastic"}, {"shear_modulus", "27e9"}, {"yield_stress", "3e8"}}, &s));
+    EXPECT_PETSC_OK(SabotStrengthGetBulkingFraction(s, &b));
+    EXPECT_EQ(b, 0.0);
+    EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
+  }
+}
+
 TEST(JohnsonHolmquist, OptionErrors)
 {
+  ExpectInputError("jh5_", With(kJH, "jh_beta", "1.5"), {"-jh5_jh_beta", "must be in [0, 1], got 1.5"});
+  ExpectInputError("jh6_", With(kJH, "jh_beta", "-0.1"), {"-jh6_jh_beta", "must be in [0, 1]"});
   ExpectInputError("jh2_", Without(kJH, "jh_D1"), {"Missing required option -jh2_jh_D1"});
   ExpectInputError("jh3_", With(kJH, "jh_HEL", "5e9"), {"-jh3_jh_HEL", "must be > -jh3_jh_PHEL"});
   ExpectInputError("jh4_", With(kJH, "jh_T", "-1e6"), {"-jh4_jh_T", "must be >= 0"});

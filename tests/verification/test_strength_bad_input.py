@@ -30,6 +30,10 @@ cases is the bad option's. Cases, one thing wrong each:
   green_naghdi, exact_spin); the old -sabot_green_naghdi contradicting -sabot_stress_rate. Valid:
   green_naghdi in 1D (no stretch to carry) and 2D, and the old name alone, which must give the
   same final state bitwise as -sabot_stress_rate green_naghdi.
+* JH-2 bulking (-cu_jh_beta, with the illustrative JH-2 set of tests/verification/
+  jh2_illustrative.opts given inline): bulking on copper's Mie-Gruneisen EOS (names -cu_jh_beta and
+  -cu_eos_type polynomial), beta outside [0, 1], and bulking with -sabot_mixed_cell pressure_relax
+  (names -sabot_mixed_cell). A valid bulking run is in test_jh2_bulking.py.
 When this test was written, the case T0_below_absolute_zero (-cu_T0 -5) failed: a negative absolute
 temperature is accepted (exit 0, output written) -- src/material/material.cpp reads -T0 without a
 range check (Johnson-Cook clips T* to [0, 1], so the run itself stays finite).
@@ -53,6 +57,9 @@ EPP = ["-cu_strength_type", "elastic_plastic", "-cu_shear_modulus", "47.7e9", "-
 SG = ["-cu_strength_type", "steinberg_guinan", "-cu_sg_G0", "47.7e9", "-cu_sg_Y0", "0.12e9", "-cu_sg_Ymax", "0.64e9",
       "-cu_sg_beta", "36", "-cu_sg_n", "0.45", "-cu_sg_A", "2.83e-11", "-cu_sg_B", "3.77e-4", "-cu_sg_rho0", "8930",
       "-cu_sg_gamma0", "2.02", "-cu_sg_melt_a", "1.5"]
+JH = ["-cu_strength_type", "johnson_holmquist", "-cu_shear_modulus", "193e9", "-cu_jh_A", "0.96", "-cu_jh_N", "0.65",
+      "-cu_jh_B", "0.35", "-cu_jh_M", "1.0", "-cu_jh_C", "0.009", "-cu_jh_T", "0.37e9", "-cu_jh_HEL", "14.567e9",
+      "-cu_jh_PHEL", "5.9e9", "-cu_jh_D1", "0.48", "-cu_jh_D2", "0.48"]   # illustrative, not a material
 JCD = ["-cu_failure_type", "johnson_cook_damage", "-cu_jcd_D1", "0.54", "-cu_jcd_D2", "4.89", "-cu_jcd_D3", "-3.03",
        "-cu_jcd_D4", "0.014", "-cu_jcd_D5", "1.12"]
 
@@ -137,6 +144,11 @@ good("valid_green_naghdi_2d", EPP + TWO_D + ["-sabot_stress_rate", "green_naghdi
 bad("unknown_stress_rate", EPP + ["-sabot_stress_rate", "truesdell"], ["-sabot_stress_rate", "jaumann", "green_naghdi", "exact_spin"])
 bad("stress_rate_contradiction", EPP + ["-sabot_green_naghdi", "-sabot_stress_rate", "exact_spin"],
     ["-sabot_green_naghdi", "-sabot_stress_rate exact_spin"])
+# JH-2 bulking
+bad("jh_beta_needs_polynomial", JH + ["-cu_jh_beta", "0.5"], ["-cu_jh_beta", "-cu_eos_type polynomial", "mie_gruneisen"])
+bad("jh_beta_above_one", JH + ["-cu_jh_beta", "1.5"], ["-cu_jh_beta", "[0, 1]", "1.5"])
+bad("jh_beta_pressure_relax", JH + ["-cu_jh_beta", "0.5", "-cu_eos_type", "polynomial", "-cu_eos_K1", "140e9",
+                                    "-sabot_mixed_cell", "pressure_relax"], ["-cu_jh_beta", "-sabot_mixed_cell pressure_relax"])
 SHEAR = EPP + TWO_D + ["-b_angular_velocity", "0,0,3e4", "-b_stress_deviator", "2e7,-1e7,-1e7,5e6,0,0"]
 d_new, _ = sr.run(BASE + SHEAR + ["-sabot_stress_rate", "green_naghdi"], name="sbad-gn-new")
 d_old, _ = sr.run(BASE + SHEAR + ["-sabot_green_naghdi"], name="sbad-gn-old")

@@ -9,9 +9,15 @@
      (uniaxial strain at the Hugoniot elastic limit).
    Damage (SabotStrengthUpdateDamage): D += deqps / eps_f,  eps_f = D1 (P* + T*)^D2, D in [0, 1];
      eps_f = 0 for P* + T* <= 0, so any plastic strain in that tension fails the cell (D = 1).
-   G = -shear_modulus (constant). Out of scope here: the JH-2 pressure (polynomial EOS) and its
-   bulking increment Delta p from the lost elastic energy, which belong to the EOS side.
-   Units: T, HEL, P_HEL, G, p Pa; rate 1/s; A, B, C, M, N, D1, D2, SFMAX dimensionless. */
+   G = -shear_modulus (constant).
+   Bulking (SabotStrengthUpdateBulking, -jh_beta in [0, 1], default 0 = none): the elastic energy
+   U = Y^2/(6 G) lost as damage grows, dU = U(D_t) - U(D_t+dt) at the same state, goes by the
+   share beta into the pressure increment (the paper's eq. 7)
+     Delta p_t+dt = -K1 mu + sqrt((K1 mu + Delta p_t)^2 + 2 beta K1 dU),
+   K1 of the polynomial EOS (eos/polynomial.cpp, the JH-2 pressure); the driver keeps Delta p per
+   material and cell and adds it to the EOS pressure (material.cpp, constitutive.cpp).
+   Not here: the JH-2 tensile pressure limit P >= -T (1 - D).
+   Units: T, HEL, P_HEL, G, p Pa; rate 1/s; A, B, C, M, N, D1, D2, SFMAX, beta dimensionless. */
 #include <sabot/strengthimpl.h>
 
 typedef struct {
@@ -20,6 +26,7 @@ typedef struct {
   PetscReal HEL, PHEL;      /* Hugoniot elastic limit and the pressure at it, Pa */
   PetscReal D1, D2;         /* damage constants */
   PetscReal SFMAX;          /* cap on sigma_f* (PETSC_MAX_REAL: none) */
+  PetscReal beta;           /* bulking: share of the lost elastic energy that becomes pressure, [0, 1] */
   PetscBool A_set, B_set, C_set, M_set, N_set, T_set, HEL_set, PHEL_set, D1_set, D2_set;
 } SabotStrength_JohnsonHolmquist;
 
@@ -53,6 +60,7 @@ static PetscErrorCode SabotStrengthSetFromOptions_JohnsonHolmquist(SabotStrength
   PetscCall(PetscOptionsReal("-jh_D2", "Damage exponent D2 (dimensionless, >= 0)", "SabotStrengthSetFromOptions", d->D2, &d->D2, &flg));
   d->D2_set = (PetscBool)(d->D2_set || flg);
   PetscCall(PetscOptionsReal("-jh_SFMAX", "Cap on the normalized fractured strength (dimensionless, > 0; default: no cap)", "SabotStrengthSetFromOptions", d->SFMAX, &d->SFMAX, NULL));
+  PetscCall(PetscOptionsReal("-jh_beta", "Bulking: share of the elastic energy lost to damage that becomes the pressure increment Delta p (dimensionless, in [0, 1]; 0: no bulking; needs -eos_type polynomial)", "SabotStrengthSetFromOptions", d->beta, &d->beta, NULL));
   PetscOptionsHeadEnd();
   PetscCall(SabotStrengthCheckShearModulus(s));
   PetscCall(SabotStrengthCheckRequired(s, d->A_set, "jh_A", "intact strength coefficient, >= 0"));
@@ -76,6 +84,8 @@ static PetscErrorCode SabotStrengthSetFromOptions_JohnsonHolmquist(SabotStrength
   PetscCheck(d->D1 > 0.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_D1 must be > 0, got %g", pre, (double)d->D1);
   PetscCheck(d->D2 >= 0.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_D2 must be >= 0, got %g", pre, (double)d->D2);
   PetscCheck(d->SFMAX > 0.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_SFMAX must be > 0, got %g", pre, (double)d->SFMAX);
+  PetscCheck(d->beta >= 0.0 && d->beta <= 1.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_beta (bulking fraction) must be in [0, 1], got %g", pre, (double)d->beta);
+  s->beta = d->beta;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -89,6 +99,7 @@ static PetscErrorCode SabotStrengthView_JohnsonHolmquist(SabotStrength s, PetscV
   else PetscCall(PetscViewerASCIIPrintf(viewer, "SFMAX = none (no cap)\n"));
   PetscCall(PetscViewerASCIIPrintf(viewer, "T = %g Pa, HEL = %g Pa, P_HEL = %g Pa, sigma_HEL = %g Pa\n", (double)d->T, (double)d->HEL, (double)d->PHEL, (double)(1.5 * (d->HEL - d->PHEL))));
   PetscCall(PetscViewerASCIIPrintf(viewer, "damage: D1 = %g, D2 = %g (-)\n", (double)d->D1, (double)d->D2));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "bulking: beta = %g (-)%s\n", (double)d->beta, d->beta > 0 ? "" : " (none)"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -97,6 +108,16 @@ static PetscErrorCode SabotStrengthDestroy_JohnsonHolmquist(SabotStrength s)
   PetscFunctionBegin;
   PetscCall(PetscFree(s->data));
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Y (Pa) at normalized pressure P = p / P_HEL, rate factor fr = 1 + C ln rate* and damage D. */
+static inline PetscReal JHStrength(PetscReal A, PetscReal N, PetscReal B, PetscReal M, PetscReal SFMAX, PetscReal Tstar, PetscReal sHEL, PetscReal P, PetscReal fr, PetscReal dmg)
+{
+  const PetscReal PT = P + Tstar;
+  const PetscReal si = PT > 0.0 ? A * PetscPowReal(PT, N) * fr : 0.0;
+  const PetscReal sf = P > 0.0 ? PetscMin(B * PetscPowReal(P, M) * fr, SFMAX) : 0.0;
+  const PetscReal D  = PetscMin(PetscMax(dmg, 0.0), 1.0);
+  return PetscMax(si - D * (si - sf), 0.0) * sHEL;
 }
 
 static PetscErrorCode SabotStrengthEvaluate_JohnsonHolmquist(SabotStrength s, PetscInt n, const SabotStrengthState *state, PetscReal Y[], PetscReal G[])
@@ -113,14 +134,9 @@ static PetscErrorCode SabotStrengthEvaluate_JohnsonHolmquist(SabotStrength s, Pe
   {
     const PetscReal *p = state->p, *rate = state->rate, *dmg = state->damage;
     for (PetscInt i = 0; i < n; ++i) {
-      const PetscReal P    = p[i] * iPHEL;
-      const PetscReal fr   = 1.0 + C * PetscLogReal(PetscMax(rate[i], 1.0));
-      const PetscReal PT   = P + Tstar;
-      const PetscReal si   = PT > 0.0 ? A * PetscPowReal(PT, N) * fr : 0.0;
-      const PetscReal sf   = P > 0.0 ? PetscMin(B * PetscPowReal(P, M) * fr, SFMAX) : 0.0;
-      const PetscReal D    = PetscMin(PetscMax(dmg[i], 0.0), 1.0);
-      Y[i]                 = PetscMax(si - D * (si - sf), 0.0) * sHEL;
-      G[i]                 = G0;
+      const PetscReal fr = 1.0 + C * PetscLogReal(PetscMax(rate[i], 1.0));
+      Y[i]               = JHStrength(A, N, B, M, SFMAX, Tstar, sHEL, p[i] * iPHEL, fr, dmg[i]);
+      G[i]               = G0;
     }
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -147,6 +163,36 @@ static PetscErrorCode SabotStrengthUpdateDamage_JohnsonHolmquist(SabotStrength s
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+static PetscErrorCode SabotStrengthUpdateBulking_JohnsonHolmquist(SabotStrength s, PetscInt n, const SabotStrengthState *state, const PetscReal damage_new[], PetscReal K1, const PetscReal mu[], PetscReal dp[])
+{
+  const SabotStrength_JohnsonHolmquist *d = (const SabotStrength_JohnsonHolmquist *)s->data;
+  const PetscReal                       A = d->A, B = d->B, C = d->C, M = d->M, N = d->N, SFMAX = d->SFMAX;
+  const PetscReal                       iPHEL = 1.0 / d->PHEL, Tstar = d->T / d->PHEL, sHEL = 1.5 * (d->HEL - d->PHEL);
+  const PetscReal                       i6G = 1.0 / (6.0 * s->G), b2K1 = 2.0 * d->beta * K1;
+
+  PetscFunctionBegin;
+  SabotStrengthCheckState(s, n, state, p);
+  SabotStrengthCheckState(s, n, state, rate);
+  SabotStrengthCheckState(s, n, state, damage);
+  PetscCheck(n <= 0 || K1 > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "JH-2 bulking needs K1 > 0 (the polynomial EOS's), got %g", (double)K1);
+  if (n <= 0) PetscFunctionReturn(PETSC_SUCCESS);
+  {
+    const PetscReal *p = state->p, *rate = state->rate, *dmg = state->damage;
+    for (PetscInt i = 0; i < n; ++i) {
+      if (!(damage_new[i] > dmg[i])) continue;
+      const PetscReal P  = p[i] * iPHEL;
+      const PetscReal fr = 1.0 + C * PetscLogReal(PetscMax(rate[i], 1.0));
+      const PetscReal Y0 = JHStrength(A, N, B, M, SFMAX, Tstar, sHEL, P, fr, dmg[i]);
+      const PetscReal Y1 = JHStrength(A, N, B, M, SFMAX, Tstar, sHEL, P, fr, damage_new[i]);
+      const PetscReal dU = (Y0 * Y0 - Y1 * Y1) * i6G; /* J/m^3 */
+      if (!(dU > 0.0)) continue;
+      const PetscReal x = K1 * mu[i] + dp[i];
+      dp[i]             = PetscMax(-K1 * mu[i] + PetscSqrtReal(x * x + b2K1 * dU), dp[i]); /* >= in exact arithmetic; the max keeps round-off from lowering it */
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PETSC_EXTERN PetscErrorCode SabotStrengthCreate_JohnsonHolmquist(SabotStrength s)
 {
   SabotStrength_JohnsonHolmquist *d;
@@ -161,5 +207,6 @@ PETSC_EXTERN PetscErrorCode SabotStrengthCreate_JohnsonHolmquist(SabotStrength s
   s->ops->destroy        = SabotStrengthDestroy_JohnsonHolmquist;
   s->ops->evaluate       = SabotStrengthEvaluate_JohnsonHolmquist;
   s->ops->updatedamage   = SabotStrengthUpdateDamage_JohnsonHolmquist;
+  s->ops->updatebulking  = SabotStrengthUpdateBulking_JohnsonHolmquist;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -89,6 +89,7 @@ PetscErrorCode SabotStrengthSetType(SabotStrength s, const char type[])
   s->has_strength = PETSC_TRUE;
   s->uses_G       = PETSC_FALSE;
   s->Tmelt        = 0.0;
+  s->beta         = 0.0;
   PetscCall(PetscFree(s->type_name));
   PetscCall(PetscStrallocpy(type, &s->type_name));
   PetscCall((*create)(s));
@@ -165,6 +166,20 @@ PetscErrorCode SabotStrengthUpdateDamage(SabotStrength s, PetscInt n, const Sabo
 {
   PetscFunctionBegin;
   if (s->ops->updatedamage) PetscCall((*s->ops->updatedamage)(s, n, state, deqps, damage));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SabotStrengthGetBulkingFraction(SabotStrength s, PetscReal *beta)
+{
+  PetscFunctionBegin;
+  *beta = s->ops->updatebulking ? s->beta : 0.0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SabotStrengthUpdateBulking(SabotStrength s, PetscInt n, const SabotStrengthState *state, const PetscReal damage_new[], PetscReal K1, const PetscReal mu[], PetscReal dp[])
+{
+  PetscFunctionBegin;
+  if (s->ops->updatebulking && s->beta > 0) PetscCall((*s->ops->updatebulking)(s, n, state, damage_new, K1, mu, dp));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
