@@ -637,7 +637,7 @@ TEST(JohnsonHolmquist, IntactFracturedAndDamage)
   EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
 }
 
-/* JH-2 bulking along a prescribed damage path at a fixed state (Johnson & Holmquist 1994, eq. 7):
+/* JH-2 bulking along a prescribed damage path at a fixed state (Johnson & Holmquist 1994):
    each step releases dU = (Y(D_old)^2 - Y(D_new)^2)/(6G) and must raise (K1 mu + dp)^2 by exactly
    2 beta K1 dU. At a fixed state the dU telescope, so the end of any path from D = 0 to D = 1 is
    the closed form dp = -K1 mu + sqrt((K1 mu)^2 + 2 beta K1 (Y_i^2 - Y_f^2)/(6G)), whatever the
@@ -670,7 +670,7 @@ TEST(JohnsonHolmquist, BulkingEnergyBalanceOnADamagePath)
           const PetscReal x0 = K1 * mu[c] + dp0[c], x1 = K1 * mu[c] + dp[c];
           EXPECT_GT(dU, 0.0);
           EXPECT_GT(dp[c], dp0[c]) << "dp must grow, cell " << c << " step " << k;
-          /* the energy balance of eq. 7, to round-off in the squares (x1^2 ~ 1e19 Pa^2 here) */
+          /* the energy balance of the bulking formula, to round-off in the squares (x1^2 ~ 1e19 Pa^2 here) */
           EXPECT_LT(std::fabs((x1 * x1 - x0 * x0) - 2 * beta * K1 * dU), 1e-12 * (x1 * x1 + x0 * x0)) << "cell " << c << " step " << k;
           D[c] = Dn[c];
         }

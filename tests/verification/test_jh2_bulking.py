@@ -8,7 +8,7 @@ not a cited material) at rest, driven by a piston at 1500 m/s on the low-x face 
 velocity) to t = 1.2 us (the wave is then at ~15 mm): the elastic precursor exceeds the HEL, the
 ceramic flows behind it and damages (D ~ 0.03 in the plateau).
 
-What the formula itself must satisfy (the energy balance of Johnson & Holmquist 1994, eq. 7, on a
+What the formula itself must satisfy (the energy balance of Johnson & Holmquist 1994's formula, on a
 prescribed damage path; dp only grows; beta = 0 gives none) is tested in the unit test
 (tests/unit/test_strength.cpp, JohnsonHolmquist.BulkingEnergyBalanceOnADamagePath). Here, the
 coupling in the code:

@@ -1,6 +1,6 @@
 /* Polynomial EOS, the pressure of the JH-2 ceramic model (G. R. Johnson & T. J. Holmquist, "An
    improved computational constitutive model for brittle materials", AIP Conf. Proc. 309 (1994)
-   981-984, eq. 5; AUTODYN's "polynomial" EOS with T1 = K1, T2 = 0) with an optional Gruneisen
+   981-984; AUTODYN's "polynomial" EOS with T1 = K1, T2 = 0) with an optional Gruneisen
    thermal term:
      mu = rho/rho0 - 1
      compression (mu > 0):  p = K1 mu + K2 mu^2 + K3 mu^3 + Gamma0 rho0 e

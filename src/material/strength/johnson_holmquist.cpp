@@ -12,7 +12,7 @@
    G = -shear_modulus (constant).
    Bulking (SabotStrengthUpdateBulking, -jh_beta in [0, 1], default 0 = none): the elastic energy
    U = Y^2/(6 G) lost as damage grows, dU = U(D_t) - U(D_t+dt) at the same state, goes by the
-   share beta into the pressure increment (the paper's eq. 7)
+   share beta into the pressure increment (Johnson & Holmquist 1994)
      Delta p_t+dt = -K1 mu + sqrt((K1 mu + Delta p_t)^2 + 2 beta K1 dU),
    K1 of the polynomial EOS (eos/polynomial.cpp, the JH-2 pressure); the driver keeps Delta p per
    material and cell and adds it to the EOS pressure (material.cpp, constitutive.cpp).
