@@ -665,7 +665,9 @@ TEST(JohnsonHolmquist, BulkingEnergyBalanceOnADamagePath)
         const PetscReal    Dn[2] = {(PetscReal)k / nsteps, (PetscReal)k / nsteps}, dp0[2] = {dp[0], dp[1]};
         SabotStrengthState st    = {NULL, NULL, rate, NULL, p, D};
         EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 2, &st, Dn, K1, mu, dp));
-        for (int c = 0; c < 2; ++c) {
+        EXPECT_EQ(dp[1], 0.0) << "no bulking in tension, step " << k; /* K1 mu + dp < 0 */
+        D[1] = Dn[1];
+        for (int c = 0; c < 1; ++c) {
           const PetscReal dU = (std::pow(Yex(p[c], rate[c], D[c]), 2) - std::pow(Yex(p[c], rate[c], Dn[c]), 2)) / (6 * G);
           const PetscReal x0 = K1 * mu[c] + dp0[c], x1 = K1 * mu[c] + dp[c];
           EXPECT_GT(dU, 0.0);
@@ -675,20 +677,24 @@ TEST(JohnsonHolmquist, BulkingEnergyBalanceOnADamagePath)
           D[c] = Dn[c];
         }
       }
-      for (int c = 0; c < 2; ++c) {
+      for (int c = 0; c < 1; ++c) {
         const PetscReal Yi = Yex(p[c], rate[c], 0), Yf = Yex(p[c], rate[c], 1);
         const PetscReal dpex = -K1 * mu[c] + std::sqrt(std::pow(K1 * mu[c], 2) + 2 * beta * K1 * (Yi * Yi - Yf * Yf) / (6 * G));
         EXPECT_LT(RelErr(dp[c], dpex), 1e-11) << "beta " << beta << " cell " << c << " in " << nsteps << " steps: " << dp[c] << " vs " << dpex;
       }
       if (nsteps == 50) printf("  beta %.1f: dp after D 0 -> 1 at p = 2 GPa, mu = 0.01: %.6g Pa; at p = -0.1 GPa, mu = -5e-4: %.6g Pa\n", (double)beta, (double)dp[0], (double)dp[1]);
     }
-    /* the tension cell: the positive root first cancels K1 mu (the formula's, as published), so
-       dp >= -2 K1 mu there after any damage step */
+    /* tension: the published positive root would turn K1 mu + dp = -|x| into +|x| at the first
+       damage step (a tension flipped into a compression); bulking acts in compression only. A
+       tension cell with an earlier increment that leaves K1 mu + dp >= 0 still bulks. */
     {
       PetscReal          dp = 0, D0 = 0, D1 = 1e-6;
       SabotStrengthState st = {NULL, NULL, &rate[1], NULL, &p[1], &D0};
       EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 1, &st, &D1, K1, &mu[1], &dp));
-      EXPECT_GE(dp, -2 * K1 * mu[1]);
+      EXPECT_EQ(dp, 0.0);
+      PetscReal dq = -K1 * mu[1]; /* K1 mu + dq = 0: on the boundary, bulks */
+      EXPECT_PETSC_OK(SabotStrengthUpdateBulking(s, 1, &st, &D1, K1, &mu[1], &dq));
+      EXPECT_GT(dq, -K1 * mu[1]);
     }
     /* no damage growth, or damage that would fall: dp is kept bitwise */
     {

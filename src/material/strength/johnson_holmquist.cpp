@@ -14,6 +14,7 @@
    U = Y^2/(6 G) lost as damage grows, dU = U(D_t) - U(D_t+dt) at the same state, goes by the
    share beta into the pressure increment (Johnson & Holmquist 1994)
      Delta p_t+dt = -K1 mu + sqrt((K1 mu + Delta p_t)^2 + 2 beta K1 dU),
+   applied where K1 mu + Delta p_t >= 0 only (in tension the root would flip the sign of the pressure),
    K1 of the polynomial EOS (eos/polynomial.cpp, the JH-2 pressure); the driver keeps Delta p per
    material and cell and adds it to the EOS pressure (material.cpp, constitutive.cpp).
    Not here: the JH-2 tensile pressure limit P >= -T (1 - D).
@@ -187,7 +188,8 @@ static PetscErrorCode SabotStrengthUpdateBulking_JohnsonHolmquist(SabotStrength 
       const PetscReal dU = (Y0 * Y0 - Y1 * Y1) * i6G; /* J/m^3 */
       if (!(dU > 0.0)) continue;
       const PetscReal x = K1 * mu[i] + dp[i];
-      dp[i]             = PetscMax(-K1 * mu[i] + PetscSqrtReal(x * x + b2K1 * dU), dp[i]); /* >= in exact arithmetic; the max keeps round-off from lowering it */
+      if (x < 0) continue; /* compression only: in tension the positive root would turn a tension -|x| into a compression of at least +|x| */
+      dp[i] = PetscMax(-K1 * mu[i] + PetscSqrtReal(x * x + b2K1 * dU), dp[i]); /* >= in exact arithmetic; the max keeps round-off from lowering it */
     }
   }
   PetscFunctionReturn(PETSC_SUCCESS);
