@@ -190,6 +190,7 @@ struct _p_Sabot {
   std::vector<PetscReal> face_drive[3]; /* scratch of SabotStressWork: each face's weighted velocity, and whether the forces move it */
   std::vector<char>      face_moved[3];
   SabotStressRate  stress_rate = SABOT_RATE_JAUMANN; /* objective rate of the deviatoric stress */
+  PetscBool        elastic_matrix = PETSC_FALSE; /* mixed cells: elastic materials stiffen the plastic matrix, Y_p / (1 - f_e), instead of making the cell elastic */
   SabotVoidStress  void_stress = SABOT_VOID_STRESS_FROZEN; /* normal deviatoric force of cells whose void takes the volume change */
 
   /* output */

@@ -93,6 +93,7 @@ PetscErrorCode SabotSetFromOptions(Sabot s)
   PetscCall(PetscOptionsBool("-sabot_predictor", "Drive the Lagrangian step with the half-step pressure (second order in time; 0 pairs the start-of-step pressure with time-centred rates, which undamped sound waves grow under: for comparison only)", "Sabot", s->predictor, &s->predictor, NULL));
   PetscCall(PetscOptionsEnum("-sabot_mixed_cell", "Mixed cells: equal_strain (every material the same share of the volume change, as CTH's homogeneous flow), compressibility (shares in proportion to vf/(rho c^2): equal pressure increments) or pressure_relax (equal-strain shares, then after the remap the materials exchange volume towards one pressure, doing their work at that pressure: -sabot_pressure_relax_*); void closes first in each", "Sabot", SabotMixedCells, (PetscEnum)s->mixed_cell, (PetscEnum *)&s->mixed_cell, NULL));
   PetscCall(SabotPressureRelaxOptions(PetscOptionsObject, s));
+  PetscCall(PetscOptionsBool("-sabot_elastic_matrix", "Mixed cells holding an elastic (never yielding) material and plastic ones yield at the plastic materials' mean flow stress over (1 - f_e), f_e the elastic materials' share of the strength-bearing volume (0: any elastic material makes the cell elastic)", "Sabot", s->elastic_matrix, &s->elastic_matrix, NULL));
   PetscCall(PetscOptionsBool("-sabot_youngs", "Youngs' piecewise-linear interface reconstruction in mixed cells (0: donor-cell volume fractions, for comparison)", "Sabot", s->youngs, &s->youngs, NULL));
   {
     PetscBool gn = PETSC_FALSE, gn_set, rate_set;

@@ -1,7 +1,9 @@
 /* The strength part of the constitutive update at cell centres (seed section 2.1), after the EOS:
    one deviatoric stress and one strain rate for the whole cell (CTH's homogeneous flow); the yield
    stress and shear modulus are the volume-fraction-weighted sums over the strength-bearing
-   materials (fluids and void contribute none). Per cell:
+   materials (fluids and void contribute none). An elastic (never yielding) material makes its cell
+   elastic; with -sabot_elastic_matrix the cell instead yields at the plastic materials' mean flow
+   stress over (1 - f_e), f_e the elastic share of the strength-bearing volume. Per cell:
      objective rotation (-sabot_stress_rate: the Jaumann rate by default; green_naghdi turns s
      exactly by the polar spin Omega of the cell's left stretch V, which the cell carries and
      advances from D and W (Flanagan & Taylor 1987, SabotGreenNaghdiSpin); exact_spin turns it
@@ -113,13 +115,26 @@ PetscErrorCode SabotStressUpdate(Sabot s)
         PetscReal      av[6] = {0, 0, 0, 0, 0, 0}; /* back stress */
         PetscReal      ev[6] = {0, 0, 0, 0, 0, 0}, Om[3]; /* left stretch V - I, polar spin (green_naghdi) */
         PetscBool      elastic = PETSC_FALSE;
+        PetscReal      fel     = 0; /* volume fraction of the elastic (never yielding) materials */
         for (PetscInt m = 0; m < nm; m++) {
           if (!(vf[m][o] > 0) || !s->mat[m].has_strength) continue;
           phi += vf[m][o];
           Gcell += vf[m][o] * G[m * nx + i];
           Hcell += vf[m][o] * s->mat[m].Hk;
-          if (Y[m * nx + i] >= 0.5 * PETSC_MAX_REAL) elastic = PETSC_TRUE;
-          else Ycell += vf[m][o] * Y[m * nx + i];
+          if (Y[m * nx + i] >= 0.5 * PETSC_MAX_REAL) {
+            elastic = PETSC_TRUE;
+            fel += vf[m][o];
+          } else Ycell += vf[m][o] * Y[m * nx + i];
+        }
+        if (elastic && s->elastic_matrix && phi - fel > 0) {
+          /* -sabot_elastic_matrix: the plastic materials' mean flow stress Y_p, raised by the elastic
+             inclusions the cell holds, Y_p / (1 - f_e), f_e = fel / phi (a trace of the elastic
+             material leaves Y_p; a cell all but full of it stays all but elastic) */
+          const PetscReal fe = fel / phi;
+          if (fe < 1 - 1e-6) {
+            Ycell   = Ycell / (phi - fel) / (1 - fe) * phi; /* Ycell /= phi below */
+            elastic = PETSC_FALSE;
+          }
         }
         Gc[o] = Gcell; /* the cell's shear stiffness (phi times the materials' mean), for the time step */
         /* s is the strength-bearing materials' deviator: their volume-weighted mean modulus and yield
@@ -180,8 +195,8 @@ PetscErrorCode SabotStressUpdate(Sabot s)
           if (al[c]) al[c][o] = av[c];
           if (vs[c]) vs[c][o] = ev[c];
         }
-        for (PetscInt m = 0; m < nm; m++)
-          if (s->mat[m].has_strength && vf[m][o] > 0) eq[m][o] += deq[i];
+        for (PetscInt m = 0; m < nm; m++) /* the plastic strain goes to the materials that yield (an elastic one never does) */
+          if (s->mat[m].has_strength && vf[m][o] > 0 && Y[m * nx + i] < 0.5 * PETSC_MAX_REAL) eq[m][o] += deq[i];
       }
       /* 3. failure and model damage, per material */
       for (PetscInt m = 0; m < nm; m++) {
