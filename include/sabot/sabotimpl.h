@@ -73,6 +73,8 @@ struct SabotMaterial {
   PetscReal     density_scale = 1; /* seed EQ 1: the material is heavier by this factor, its EOS sees rho / scale */
   PetscReal     jh_beta = 0; /* JH-2 bulking fraction (-<m>_jh_beta; 0: none, no Delta p field) */
   PetscReal     K1 = 0;      /* the polynomial EOS's K1 that the bulking uses, Pa */
+  PetscBool     jh_tension = PETSC_FALSE; /* JH-2 tensile pressure limit p >= -T (1 - D) (-<m>_jh_tension_limit) */
+  PetscReal     jh_T = 0;                 /* its T, Pa */
   PetscReal   cv  = 0;   /* specific heat, J/(kg K); 0: no temperature */
   PetscReal   T0  = 298; /* temperature at sie = 0, K */
 };

@@ -53,6 +53,12 @@ PETSC_EXTERN PetscErrorCode SabotStrengthUpdateDamage(SabotStrength, PetscInt n,
    models without bulking or with beta = 0. No allocation, no MPI. */
 PETSC_EXTERN PetscErrorCode SabotStrengthGetBulkingFraction(SabotStrength, PetscReal *);
 PETSC_EXTERN PetscErrorCode SabotStrengthUpdateBulking(SabotStrength, PetscInt n, const SabotStrengthState *, const PetscReal damage_new[], PetscReal K1, const PetscReal mu[], PetscReal dp[]);
+/* JH-2 tensile pressure limit (Johnson & Holmquist 1994): the material's hydrostatic pressure may
+   not fall below -T (1 - D), D its damage (intact: -T; fully damaged: no tension). has =
+   PETSC_TRUE and T (Pa, -<prefix>jh_T) for johnson_holmquist unless -<prefix>jh_tension_limit 0;
+   PETSC_FALSE and T = 0 for every other model. The driver applies it to the material's pressure
+   (SabotEvaluateEOS). */
+PETSC_EXTERN PetscErrorCode SabotStrengthGetTensionLimit(SabotStrength, PetscBool *has, PetscReal *T);
 PETSC_EXTERN PetscErrorCode SabotStrengthHasStrength(SabotStrength, PetscBool *);
 /* Linear kinematic hardening modulus H (Pa; 0: none), -<prefix>kinematic_hardening: the back
    stress alpha moves with the plastic strain, d alpha = (2/3) H dep, and the yield surface of the

@@ -22,6 +22,8 @@ struct _p_SabotStrength {
   PetscBool                has_strength; /* PETSC_FALSE only for "none" */
   PetscReal                Tmelt;        /* melt temperature the model uses, K (0 if none) */
   PetscReal                beta;         /* JH-2 bulking fraction the model uses (0 if none) */
+  PetscBool                tension_limit; /* JH-2 floor on the pressure p >= -T (1 - D) (PETSC_FALSE if none) */
+  PetscReal                T_tension;     /* its T, Pa */
   /* The common constant shear modulus -shear_modulus (Pa), read by the models that set uses_G.
      Kept across SetType/SetFromOptions calls: it is a property of the material. */
   PetscBool                uses_G;

@@ -18,7 +18,9 @@
      inserted (it returns to its reference density, so the tension is relieved);
      JH-2 bulking (-<m>_jh_beta > 0): the share beta of the elastic energy the damage step releases
      raises the material's pressure increment Delta p (SabotStrengthUpdateBulking), which its
-     pressure then includes (SabotEvaluateEOS). */
+     pressure then includes (SabotEvaluateEOS);
+     JH-2 tensile limit: the damage step raises the floor -T (1 - D) of the material's pressure;
+     where the pressure evaluated before it lies below the new floor, it is evaluated again. */
 #include <sabot/sabotimpl.h>
 #include <sabot/plasticity.h>
 
@@ -36,7 +38,7 @@ PetscErrorCode SabotStressUpdate(Sabot s)
   std::vector<PetscReal> dm0, bmu, bdp; /* JH-2 bulking: damage before the step, mu, Delta p */
   std::vector<PetscBool> failed(nx);
   std::vector<PetscInt>  idx(nx);
-  PetscBool              any_failure = PETSC_FALSE, any_bulking = PETSC_FALSE;
+  PetscBool              any_failure = PETSC_FALSE, any_bulking = PETSC_FALSE, any_floor = PETSC_FALSE;
 
   PetscFunctionBegin;
   if (!s->strength) PetscFunctionReturn(PETSC_SUCCESS);
@@ -243,6 +245,7 @@ PetscErrorCode SabotStressUpdate(Sabot s)
           const PetscInt o = o0 + idx[l];
           if (failed[l]) fdm[l] = 1;
           dm[m][o] = fdm[l];
+          if (s->mat[m].jh_tension && pm[m][o] < -s->mat[m].jh_T * (1.0 - PetscMin(PetscMax(fdm[l], 0.0), 1.0))) any_floor = PETSC_TRUE; /* the raised floor binds */
           /* a failed material in tension: void opens and the material returns to its reference density */
           if (fdm[l] >= 1 && s->mat[m].failure && pm[m][o] < 0 && s->mat[m].rho0 > 0 && rho[m][o] < s->mat[m].rho0) {
             vf[m][o] *= rho[m][o] / s->mat[m].rho0;
@@ -275,8 +278,9 @@ PetscErrorCode SabotStressUpdate(Sabot s)
     PetscCall(VecRestoreArray(s->f.dmg[m], &dm[m]));
     if (bk[m]) PetscCall(VecRestoreArray(s->f.bulk[m], &bk[m]));
   }
-  /* pressures of the materials that opened void or bulked (rank-local: the EOS update is) */
-  if (any_failure || any_bulking) PetscCall(SabotUpdateEOS(s));
+  /* pressures of the materials that opened void, bulked or whose tensile floor rose above their
+     pressure (rank-local: the EOS update is) */
+  if (any_failure || any_bulking || any_floor) PetscCall(SabotUpdateEOS(s));
   {
     PetscBool failures = PETSC_FALSE; /* void opened on some rank: the neighbours' ghosts must see it */
     for (auto &m : s->mat)

@@ -51,6 +51,8 @@ PetscErrorCode SabotMaterialsSetFromOptions(Sabot s)
       PetscCheck(mat.K1 > 0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_beta %g (JH-2 bulking) needs -%seos_type polynomial (its K1), got -%seos_type %s", prefix, (double)mat.jh_beta, prefix, prefix, etype);
       PetscCheck(s->mixed_cell != SABOT_MIXED_PRESSURE_RELAX, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_beta %g (JH-2 bulking) is not supported with -sabot_mixed_cell pressure_relax (the relaxation does not see the bulking pressure): use equal_strain or compressibility", prefix, (double)mat.jh_beta);
     }
+    PetscCall(SabotStrengthGetTensionLimit(mat.strength, &mat.jh_tension, &mat.jh_T));
+    PetscCheck(!mat.jh_tension || s->mixed_cell != SABOT_MIXED_PRESSURE_RELAX, s->comm, PETSC_ERR_USER_INPUT, "-%sstrength_type johnson_holmquist with its tensile pressure limit (-%sjh_tension_limit, default on) is not supported with -sabot_mixed_cell pressure_relax (the relaxation does not see the limit): use equal_strain or compressibility, or -%sjh_tension_limit 0", prefix, prefix, prefix);
     {
       const char *ftype;
       PetscBool   none;
@@ -80,7 +82,17 @@ PetscErrorCode SabotMaterialsSetFromOptions(Sabot s)
 /* p (and cs) of material m over the owned cells where it is present, batched a row at a time; p
    includes the material's JH-2 bulking pressure Delta p where it has one (cs is the EOS's: Delta p
    does not change with the density at fixed energy; its part in the (p / rho^2) dp/de term of a
-   Gruneisen EOS is left out). */
+   Gruneisen EOS is left out), and is floored at JH-2's tensile limit -T (1 - D), D the material's
+   damage, where the model has one (johnson_holmquist, -<m>_jh_tension_limit).
+   The floor changes the constitutive pressure, not the energy: every caller (the predictor's
+   half-step pressure, the end-of-step update, hence the dumps) sees the floored p, and the
+   Lagrangian step moves the faces and does the work -p dV on the material with that same p, so
+   kinetic plus internal energy stays conserved exactly. What the floor changes is where the work
+   goes: a material expanding on the floor gains T (1 - D) dV of internal energy where the EOS
+   alone would store its larger tensile energy, and as D grows at a fixed state the pressure rises
+   with no change of sie, so the tensile elastic energy then stays in sie as heat (with Gamma0 = 0
+   it does not feed back into p). cs stays the EOS's: on the floor dp/drho = 0, so the EOS's
+   sound speed bounds the true one and the time step stays safe. */
 PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, const PetscScalar *rho, const PetscScalar *sie, PetscScalar *p, PetscScalar *cs)
 {
   const SabotBox &b = s->box;
@@ -95,10 +107,16 @@ PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, cons
   std::vector<PetscReal> &r = s->eos_rho, &e = s->eos_sie, &pp = s->eos_p, &cc = s->eos_cs;
   std::vector<PetscInt>  &idx = s->eos_idx;
   const PetscScalar      *dpb = NULL; /* JH-2 bulking pressure, Pa */
+  const PetscScalar      *dmg = NULL; /* damage of a material with the JH-2 tensile limit */
+  const PetscReal         T   = s->mat[m].jh_T;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(SABOT_EOS, 0, 0, 0, 0));
   if ((PetscInt)s->f.bulk.size() > m && s->f.bulk[m]) PetscCall(VecGetArrayRead(s->f.bulk[m], &dpb));
+  if (s->mat[m].jh_tension) {
+    PetscCheck((PetscInt)s->f.dmg.size() > m && s->f.dmg[m], PETSC_COMM_SELF, PETSC_ERR_ORDER, "material %s: the JH-2 tensile limit needs the damage field (SabotSetUp first)", s->mat[m].name.c_str());
+    PetscCall(VecGetArrayRead(s->f.dmg[m], &dmg));
+  }
   for (PetscInt k = b.xs[2]; k < b.xs[2] + b.xm[2]; k++)
     for (PetscInt j = b.xs[1]; j < b.xs[1] + b.xm[1]; j++) {
       const PetscInt o0 = b.at(b.xs[0], j, k);
@@ -123,12 +141,15 @@ PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, cons
         for (PetscInt l = 0; l < n; l++) cc[l] /= PetscSqrtReal(f);
       if (dpb)
         for (PetscInt l = 0; l < n; l++) pp[l] += dpb[idx[l]];
+      if (dmg)
+        for (PetscInt l = 0; l < n; l++) pp[l] = PetscMax(pp[l], -T * (1.0 - PetscMin(PetscMax(dmg[idx[l]], 0.0), 1.0)));
       for (PetscInt l = 0; l < n; l++) {
         p[idx[l]] = pp[l];
         if (cs) cs[idx[l]] = cc[l];
       }
     }
   if (dpb) PetscCall(VecRestoreArrayRead(s->f.bulk[m], &dpb));
+  if (dmg) PetscCall(VecRestoreArrayRead(s->f.dmg[m], &dmg));
   PetscCall(PetscLogEventEnd(SABOT_EOS, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -744,6 +744,55 @@ TEST(JohnsonHolmquist, BulkingEnergyBalanceOnADamagePath)
   }
 }
 
+/* The JH-2 tensile pressure limit p >= -T (1 - D) is applied by the driver (SabotEvaluateEOS); the
+   model reports it: on by default for johnson_holmquist with its T, off with -jh_tension_limit 0,
+   and never for another model (the driver then leaves every other material's pressure alone). */
+TEST(JohnsonHolmquist, TensionLimitGetter)
+{
+  struct Case {
+    Options   opts;
+    PetscBool has;
+    PetscReal T;
+  };
+  const Options kEP = {{"strength_type", "elastic_plastic"}, {"shear_modulus", "27e9"}, {"yield_stress", "3e8"}};
+  const std::vector<Case> cases = {
+    {kJH,                                    PETSC_TRUE,  0.37e9},
+    {With(kJH, "jh_tension_limit", "1"),     PETSC_TRUE,  0.37e9},
+    {With(kJH, "jh_tension_limit", "true"),  PETSC_TRUE,  0.37e9},
+    {With(kJH, "jh_T", "1.5e8"),             PETSC_TRUE,  1.5e8 },
+    {With(kJH, "jh_T", "0"),                 PETSC_TRUE,  0.0   }, /* T = 0: no tension at all */
+    {With(kJH, "jh_tension_limit", "0"),     PETSC_FALSE, 0.0   },
+    {With(kJH, "jh_tension_limit", "false"), PETSC_FALSE, 0.0   },
+    {kEP,                                    PETSC_FALSE, 0.0   },
+    {{},                                     PETSC_FALSE, 0.0   }, /* none */
+  };
+  int k = 0;
+  for (const Case &c : cases) {
+    SabotStrength s;
+    PetscBool     has = c.has ? PETSC_FALSE : PETSC_TRUE; /* the opposite of what is expected */
+    PetscReal     T   = -1;
+    EXPECT_PETSC_OK(CreateFromOptions("jht" + std::to_string(k++) + "_", c.opts, &s));
+    EXPECT_PETSC_OK(SabotStrengthGetTensionLimit(s, &has, &T));
+    EXPECT_EQ(has, c.has) << "case " << k - 1;
+    EXPECT_EQ(T, c.T) << "case " << k - 1;
+    EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
+  }
+  /* a johnson_holmquist object set to another type forgets its limit */
+  {
+    SabotStrength s;
+    PetscBool     has = PETSC_FALSE;
+    PetscReal     T   = -1;
+    EXPECT_PETSC_OK(CreateFromOptions("jhtr_", kJH, &s));
+    EXPECT_PETSC_OK(SabotStrengthGetTensionLimit(s, &has, &T));
+    EXPECT_TRUE(has);
+    EXPECT_PETSC_OK(SabotStrengthSetType(s, "elastic"));
+    EXPECT_PETSC_OK(SabotStrengthGetTensionLimit(s, &has, &T));
+    EXPECT_FALSE(has);
+    EXPECT_EQ(T, 0.0);
+    EXPECT_PETSC_OK(SabotStrengthDestroy(&s));
+  }
+}
+
 TEST(JohnsonHolmquist, OptionErrors)
 {
   ExpectInputError("jh5_", With(kJH, "jh_beta", "1.5"), {"-jh5_jh_beta", "must be in [0, 1], got 1.5"});

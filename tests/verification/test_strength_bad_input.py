@@ -34,6 +34,9 @@ cases is the bad option's. Cases, one thing wrong each:
   jh2_illustrative.opts given inline): bulking on copper's Mie-Gruneisen EOS (names -cu_jh_beta and
   -cu_eos_type polynomial), beta outside [0, 1], and bulking with -sabot_mixed_cell pressure_relax
   (names -sabot_mixed_cell). A valid bulking run is in test_jh2_bulking.py.
+* JH-2 tensile pressure limit (on by default): with -sabot_mixed_cell pressure_relax it is refused
+  (names -cu_jh_tension_limit and -sabot_mixed_cell pressure_relax); with -cu_jh_tension_limit 0
+  the same input runs. The limit itself is tested in test_jh2_tension.py.
 When this test was written, the case T0_below_absolute_zero (-cu_T0 -5) failed: a negative absolute
 temperature is accepted (exit 0, output written) -- src/material/material.cpp reads -T0 without a
 range check (Johnson-Cook clips T* to [0, 1], so the run itself stays finite).
@@ -149,6 +152,9 @@ bad("jh_beta_needs_polynomial", JH + ["-cu_jh_beta", "0.5"], ["-cu_jh_beta", "-c
 bad("jh_beta_above_one", JH + ["-cu_jh_beta", "1.5"], ["-cu_jh_beta", "[0, 1]", "1.5"])
 bad("jh_beta_pressure_relax", JH + ["-cu_jh_beta", "0.5", "-cu_eos_type", "polynomial", "-cu_eos_K1", "140e9",
                                     "-sabot_mixed_cell", "pressure_relax"], ["-cu_jh_beta", "-sabot_mixed_cell pressure_relax"])
+# JH-2 tensile pressure limit
+bad("jh_tension_pressure_relax", JH + ["-sabot_mixed_cell", "pressure_relax"], ["-cu_jh_tension_limit", "-sabot_mixed_cell pressure_relax"])
+good("valid_jh_tension_off_pressure_relax", JH + ["-sabot_mixed_cell", "pressure_relax", "-cu_jh_tension_limit", "0"])
 SHEAR = EPP + TWO_D + ["-b_angular_velocity", "0,0,3e4", "-b_stress_deviator", "2e7,-1e7,-1e7,5e6,0,0"]
 d_new, _ = sr.run(BASE + SHEAR + ["-sabot_stress_rate", "green_naghdi"], name="sbad-gn-new")
 d_old, _ = sr.run(BASE + SHEAR + ["-sabot_green_naghdi"], name="sbad-gn-old")

@@ -17,7 +17,10 @@
    applied where K1 mu + Delta p_t >= 0 only (in tension the root would flip the sign of the pressure),
    K1 of the polynomial EOS (eos/polynomial.cpp, the JH-2 pressure); the driver keeps Delta p per
    material and cell and adds it to the EOS pressure (material.cpp, constitutive.cpp).
-   Not here: the JH-2 tensile pressure limit P >= -T (1 - D).
+   Tensile pressure limit (-jh_tension_limit, default on; Johnson & Holmquist 1994): the
+   hydrostatic pressure may not fall below -T (1 - D): an intact material holds tension down to -T,
+   a fully damaged one none. The model only reports it (SabotStrengthGetTensionLimit); the driver
+   floors the material's pressure, EOS plus Delta p, where it is evaluated (SabotEvaluateEOS).
    Units: T, HEL, P_HEL, G, p Pa; rate 1/s; A, B, C, M, N, D1, D2, SFMAX, beta dimensionless. */
 #include <sabot/strengthimpl.h>
 
@@ -28,6 +31,7 @@ typedef struct {
   PetscReal D1, D2;         /* damage constants */
   PetscReal SFMAX;          /* cap on sigma_f* (PETSC_MAX_REAL: none) */
   PetscReal beta;           /* bulking: share of the lost elastic energy that becomes pressure, [0, 1] */
+  PetscBool tension_limit;  /* floor the pressure at -T (1 - D) */
   PetscBool A_set, B_set, C_set, M_set, N_set, T_set, HEL_set, PHEL_set, D1_set, D2_set;
 } SabotStrength_JohnsonHolmquist;
 
@@ -61,6 +65,7 @@ static PetscErrorCode SabotStrengthSetFromOptions_JohnsonHolmquist(SabotStrength
   PetscCall(PetscOptionsReal("-jh_D2", "Damage exponent D2 (dimensionless, >= 0)", "SabotStrengthSetFromOptions", d->D2, &d->D2, &flg));
   d->D2_set = (PetscBool)(d->D2_set || flg);
   PetscCall(PetscOptionsReal("-jh_SFMAX", "Cap on the normalized fractured strength (dimensionless, > 0; default: no cap)", "SabotStrengthSetFromOptions", d->SFMAX, &d->SFMAX, NULL));
+  PetscCall(PetscOptionsBool("-jh_tension_limit", "Tensile pressure limit: the hydrostatic pressure may not fall below -T (1 - D) (JH-2; turn off only for comparison)", "SabotStrengthSetFromOptions", d->tension_limit, &d->tension_limit, NULL));
   PetscCall(PetscOptionsReal("-jh_beta", "Bulking: share of the elastic energy lost to damage that becomes the pressure increment Delta p (dimensionless, in [0, 1]; 0: no bulking; needs -eos_type polynomial)", "SabotStrengthSetFromOptions", d->beta, &d->beta, NULL));
   PetscOptionsHeadEnd();
   PetscCall(SabotStrengthCheckShearModulus(s));
@@ -86,7 +91,9 @@ static PetscErrorCode SabotStrengthSetFromOptions_JohnsonHolmquist(SabotStrength
   PetscCheck(d->D2 >= 0.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_D2 must be >= 0, got %g", pre, (double)d->D2);
   PetscCheck(d->SFMAX > 0.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_SFMAX must be > 0, got %g", pre, (double)d->SFMAX);
   PetscCheck(d->beta >= 0.0 && d->beta <= 1.0, s->comm, PETSC_ERR_USER_INPUT, "-%sjh_beta (bulking fraction) must be in [0, 1], got %g", pre, (double)d->beta);
-  s->beta = d->beta;
+  s->beta          = d->beta;
+  s->tension_limit = d->tension_limit;
+  s->T_tension     = d->T;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -101,6 +108,8 @@ static PetscErrorCode SabotStrengthView_JohnsonHolmquist(SabotStrength s, PetscV
   PetscCall(PetscViewerASCIIPrintf(viewer, "T = %g Pa, HEL = %g Pa, P_HEL = %g Pa, sigma_HEL = %g Pa\n", (double)d->T, (double)d->HEL, (double)d->PHEL, (double)(1.5 * (d->HEL - d->PHEL))));
   PetscCall(PetscViewerASCIIPrintf(viewer, "damage: D1 = %g, D2 = %g (-)\n", (double)d->D1, (double)d->D2));
   PetscCall(PetscViewerASCIIPrintf(viewer, "bulking: beta = %g (-)%s\n", (double)d->beta, d->beta > 0 ? "" : " (none)"));
+  if (d->tension_limit) PetscCall(PetscViewerASCIIPrintf(viewer, "tensile pressure limit: p >= -T (1 - D), T = %g Pa\n", (double)d->T));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "tensile pressure limit: off (-jh_tension_limit 0)\n"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -200,8 +209,9 @@ PETSC_EXTERN PetscErrorCode SabotStrengthCreate_JohnsonHolmquist(SabotStrength s
   SabotStrength_JohnsonHolmquist *d;
 
   PetscFunctionBegin;
-  PetscCall(PetscNew(&d)); /* all but SFMAX (default: no cap) are required */
+  PetscCall(PetscNew(&d)); /* all but SFMAX (default: no cap), beta (0) and the tension limit (on) are required */
   d->SFMAX               = PETSC_MAX_REAL;
+  d->tension_limit       = PETSC_TRUE; /* part of the model */
   s->data                = d;
   s->uses_G              = PETSC_TRUE;
   s->ops->setfromoptions = SabotStrengthSetFromOptions_JohnsonHolmquist;

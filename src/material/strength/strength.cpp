@@ -90,6 +90,8 @@ PetscErrorCode SabotStrengthSetType(SabotStrength s, const char type[])
   s->uses_G       = PETSC_FALSE;
   s->Tmelt        = 0.0;
   s->beta         = 0.0;
+  s->tension_limit = PETSC_FALSE;
+  s->T_tension     = 0.0;
   PetscCall(PetscFree(s->type_name));
   PetscCall(PetscStrallocpy(type, &s->type_name));
   PetscCall((*create)(s));
@@ -180,6 +182,14 @@ PetscErrorCode SabotStrengthUpdateBulking(SabotStrength s, PetscInt n, const Sab
 {
   PetscFunctionBegin;
   if (s->ops->updatebulking && s->beta > 0) PetscCall((*s->ops->updatebulking)(s, n, state, damage_new, K1, mu, dp));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode SabotStrengthGetTensionLimit(SabotStrength s, PetscBool *has, PetscReal *T)
+{
+  PetscFunctionBegin;
+  *has = s->tension_limit;
+  *T   = s->tension_limit ? s->T_tension : 0.0;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
