@@ -36,8 +36,11 @@ from sabot_run import Checks, differing_fields, opts_file, read_history, run
 T0 = time.time()
 C = Checks()
 V0 = 959.0
+# the set-up this test was written for: the problem file's mixed-cell rule for elastic traces
+# (-sabot_elastic_matrix, tested in test_elastic_matrix) is turned off, so that the void-stress
+# option is what differs between the runs; with it on the energy drift here is 1.1e-8 (7e-9 off)
 ROD = opts_file("options/problems/forrestal_rod.opts") + ["-rod_velocity", "0,-959,0", "-sabot_subcell", "16",
-                                                          "-sabot_max_time", "2e-5"]
+                                                          "-sabot_elastic_matrix", "0", "-sabot_max_time", "2e-5"]
 BOUND = 30.0  # m/s: 2 x nu sigma / (rho c)
 
 
