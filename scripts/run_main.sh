@@ -12,4 +12,4 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 mkdir -p run
 NP=${NP:-2}
 mpiexec -n "$NP" build/sabot -options_file examples/rod_into_aluminum.opts "$@"
-/usr/bin/python3 scripts/sabot_pictures.py run/rod.h5 --history run/rod.csv --zoom -40,40,-110,75
+/usr/bin/python3 scripts/sabot_pictures.py run/rod.h5 --history run/rod.csv --zoom -40,40,-125,75
