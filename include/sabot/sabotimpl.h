@@ -156,6 +156,13 @@ struct SabotSlide {
   Vec       layer = NULL;                   /* 0 none, 1 interface, 2 hard layer, 3 soft layer, 4 slip layer */
 };
 
+/* JH-2 tensile pressure limit of a material at damage D: its pressure may not fall below this, Pa
+   (-T (1 - D), D clipped to [0, 1]; meaningful where mat.jh_tension). */
+static inline PetscReal SabotTensionFloor(const SabotMaterial &mat, PetscReal D)
+{
+  return -mat.jh_T * (1.0 - PetscMin(PetscMax(D, 0.0), 1.0));
+}
+
 struct SabotHistoryState {
   PetscReal boundary_work = 0; /* energy put in through the domain boundary, J */
 };

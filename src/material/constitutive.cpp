@@ -69,6 +69,8 @@ PetscErrorCode SabotStressUpdate(Sabot s)
       bdp.resize(nx);
     }
   }
+  /* an elastic material (Y = PETSC_MAX_REAL, strength/elastic.cpp) has no yield surface */
+  auto never_yields = [&](PetscInt m, PetscInt i) { return Y[m * nx + i] >= 0.5 * PETSC_MAX_REAL; };
   /* equivalent strain rate sqrt(2/3 D':D') of a cell */
   auto eqrate = [&](PetscInt o) {
     PetscReal Dv[6] = {0, 0, 0, 0, 0, 0}, tr;
@@ -123,7 +125,7 @@ PetscErrorCode SabotStressUpdate(Sabot s)
           phi += vf[m][o];
           Gcell += vf[m][o] * G[m * nx + i];
           Hcell += vf[m][o] * s->mat[m].Hk;
-          if (Y[m * nx + i] >= 0.5 * PETSC_MAX_REAL) {
+          if (never_yields(m, i)) {
             elastic = PETSC_TRUE;
             fel += vf[m][o];
           } else Ycell += vf[m][o] * Y[m * nx + i];
@@ -198,7 +200,7 @@ PetscErrorCode SabotStressUpdate(Sabot s)
           if (vs[c]) vs[c][o] = ev[c];
         }
         for (PetscInt m = 0; m < nm; m++) /* the plastic strain goes to the materials that yield (an elastic one never does) */
-          if (s->mat[m].has_strength && vf[m][o] > 0 && Y[m * nx + i] < 0.5 * PETSC_MAX_REAL) eq[m][o] += deq[i];
+          if (s->mat[m].has_strength && vf[m][o] > 0 && !never_yields(m, i)) eq[m][o] += deq[i];
       }
       /* 3. failure and model damage, per material */
       for (PetscInt m = 0; m < nm; m++) {
@@ -245,7 +247,7 @@ PetscErrorCode SabotStressUpdate(Sabot s)
           const PetscInt o = o0 + idx[l];
           if (failed[l]) fdm[l] = 1;
           dm[m][o] = fdm[l];
-          if (s->mat[m].jh_tension && pm[m][o] < -s->mat[m].jh_T * (1.0 - PetscMin(PetscMax(fdm[l], 0.0), 1.0))) any_floor = PETSC_TRUE; /* the raised floor binds */
+          if (s->mat[m].jh_tension && pm[m][o] < SabotTensionFloor(s->mat[m], fdm[l])) any_floor = PETSC_TRUE; /* the raised floor binds */
           /* a failed material in tension: void opens and the material returns to its reference density */
           if (fdm[l] >= 1 && s->mat[m].failure && pm[m][o] < 0 && s->mat[m].rho0 > 0 && rho[m][o] < s->mat[m].rho0) {
             vf[m][o] *= rho[m][o] / s->mat[m].rho0;

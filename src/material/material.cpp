@@ -108,7 +108,6 @@ PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, cons
   std::vector<PetscInt>  &idx = s->eos_idx;
   const PetscScalar      *dpb = NULL; /* JH-2 bulking pressure, Pa */
   const PetscScalar      *dmg = NULL; /* damage of a material with the JH-2 tensile limit */
-  const PetscReal         T   = s->mat[m].jh_T;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(SABOT_EOS, 0, 0, 0, 0));
@@ -142,7 +141,7 @@ PetscErrorCode SabotEvaluateEOS(Sabot s, PetscInt m, const PetscScalar *vf, cons
       if (dpb)
         for (PetscInt l = 0; l < n; l++) pp[l] += dpb[idx[l]];
       if (dmg)
-        for (PetscInt l = 0; l < n; l++) pp[l] = PetscMax(pp[l], -T * (1.0 - PetscMin(PetscMax(dmg[idx[l]], 0.0), 1.0)));
+        for (PetscInt l = 0; l < n; l++) pp[l] = PetscMax(pp[l], SabotTensionFloor(s->mat[m], dmg[idx[l]]));
       for (PetscInt l = 0; l < n; l++) {
         p[idx[l]] = pp[l];
         if (cs) cs[idx[l]] = cc[l];
