@@ -38,20 +38,13 @@ import time
 import numpy as np
 
 import sabot_run as sr
+from jh2_ceramic import block, p_poly
 
 T0 = time.time()
 C = sr.Checks()
-RHO0, K1, K2, K3 = 3200.0, 200e9, -100e9, 500e9   # tests/verification/jh2_illustrative.opts
-BASE = ["-sabot_dim", "1", "-da_grid_x", "200", "-sabot_xmin", "0", "-sabot_xmax", "0.02", "-sabot_max_time", "1.2e-6",
-        "-sabot_materials", "cer", "-prefix_push", "cer_"] + sr.opts_file("tests/verification/jh2_illustrative.opts") + [
-        "-prefix_pop", "-sabot_bodies", "b", "-b_shape", "all", "-b_material", "cer", "-b_density", str(RHO0),
-        "-sabot_bc_xlo", "velocity", "-sabot_bc_xlo_velocity", "1500"]
+BASE = block(200, 0.02, 1.2e-6) + ["-sabot_bc_xlo", "velocity", "-sabot_bc_xlo_velocity", "1500"]
 BULK = ["-cer_jh_beta", "1"]
 
-
-def p_poly(rho):
-    mu = rho / RHO0 - 1
-    return np.where(mu > 0, mu * (K1 + mu * (K2 + mu * K3)), K1 * mu)
 
 
 def energy_drift(d):

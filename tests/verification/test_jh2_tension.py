@@ -37,21 +37,15 @@ import numpy as np
 
 import sabot_run as sr  # noqa: I001 (puts scripts/ on the path for sabot_h5)
 import sabot_h5
+from jh2_ceramic import T, block, p_poly
 
 T0 = time.time()
 C = sr.Checks()
-RHO0, K1, K2, K3, T = 3200.0, 200e9, -100e9, 500e9, 0.37e9   # tests/verification/jh2_illustrative.opts
 U = 15.0                                                    # m/s, each face outward
-PULL = ["-sabot_dim", "1", "-da_grid_x", "100", "-sabot_xmin", "0", "-sabot_xmax", "0.01", "-sabot_max_time", "1.2e-6",
-        "-sabot_materials", "cer", "-prefix_push", "cer_"] + sr.opts_file("tests/verification/jh2_illustrative.opts") + [
-        "-prefix_pop", "-sabot_bodies", "b", "-b_shape", "all", "-b_material", "cer", "-b_density", str(RHO0),
-        "-sabot_bc_xlo", "velocity", "-sabot_bc_xlo_velocity", str(-U), "-sabot_bc_xhi", "velocity", "-sabot_bc_xhi_velocity", str(U)]
+PULL = block(100, 0.01, 1.2e-6) + ["-sabot_bc_xlo", "velocity", "-sabot_bc_xlo_velocity", str(-U),
+                                    "-sabot_bc_xhi", "velocity", "-sabot_bc_xhi_velocity", str(U)]
 OFF = ["-cer_jh_tension_limit", "0"]
 
-
-def p_poly(rho):
-    mu = rho / RHO0 - 1
-    return np.where(mu > 0, mu * (K1 + mu * (K2 + mu * K3)), K1 * mu)
 
 
 def series(name, extra):
@@ -111,10 +105,7 @@ C.check(not diff and dr.step == d_on.step, f"restart at step 120 (1 -> 2 ranks) 
         f"(differing: {diff})")
 
 # no tension, no change: test_jh2_bulking's piston into the ceramic, with and without the limit
-PISTON = ["-sabot_dim", "1", "-da_grid_x", "200", "-sabot_xmin", "0", "-sabot_xmax", "0.02", "-sabot_max_time", "1.2e-6",
-          "-sabot_materials", "cer", "-prefix_push", "cer_"] + sr.opts_file("tests/verification/jh2_illustrative.opts") + [
-          "-prefix_pop", "-sabot_bodies", "b", "-b_shape", "all", "-b_material", "cer", "-b_density", str(RHO0),
-          "-sabot_bc_xlo", "velocity", "-sabot_bc_xlo_velocity", "1500"]
+PISTON = block(200, 0.02, 1.2e-6) + ["-sabot_bc_xlo", "velocity", "-sabot_bc_xlo_velocity", "1500"]
 da, _ = sr.run(PISTON, name="jh2t-piston-on")
 db, _ = sr.run(PISTON + OFF, name="jh2t-piston-off")
 diff = sr.differing_fields(da, db)
