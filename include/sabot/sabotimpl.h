@@ -231,6 +231,7 @@ struct _p_Sabot {
   SabotLimiterType limiter = SABOT_LIMITER_MC;
   PetscBool        predictor = PETSC_TRUE, ke_fix = PETSC_TRUE;
   SabotQLimiter    q_limiter = SABOT_QLIMITER_NONE;
+  PetscBool        swept_area = PETSC_FALSE; /* radial faces' force and flux area: the mean area over the step's motion (see lagrange.cpp); default on in 1D cylindrical and spherical */
   PetscBool        q_tensor = PETSC_FALSE; /* viscosity without a hoop component on the radial axis (see lagrange.cpp) */
   PetscBool         normal_share  = PETSC_FALSE; /* the normal and hoop deviatoric forces of a face scaled by its strength-bearing share, as the shear (stress.cpp) */
   SabotShearCorners shear_corners = SABOT_SHEAR_CORNERS_VOLUME; /* corner weights of the shear forces and rates (stress.cpp) */

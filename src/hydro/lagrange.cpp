@@ -148,6 +148,31 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
   }
   PetscCall(VecGetArray(s->f.p, &P));
   PetscCall(VecGetArray(s->f.vol, &V));
+  /* -sabot_swept_area: on the radial axis a face moving by d = u0 dt sweeps the volume between r and
+     r + d, (A d) (1 + d/(2r)) (cylindrical, r-z) or (A d) (1 + d/r + d^2/(3 r^2)) (spherical), not
+     A d: the flux A u dt is first order in dt/r there, and in a convergent flow the lost volume piles
+     up as density (the Noh pre-shock flow gains 0.08 % at 200 cells, halving with dx). The mean area
+     over the motion replaces A for the pressure and viscosity forces, the predictor and the volume
+     fluxes alike, so the work p dV is still the forces' work exactly; with d from the start-of-step
+     velocity the flux differs from the swept volume at u_half by O(dt^3). On by default in 1D cylindrical
+     and spherical; in r-z an option (the split step's missing cross term d_r d_z keeps r-z first order). */
+  const PetscScalar *Ageo0 = A[0];
+  std::vector<PetscScalar> Aswept;
+  if (s->swept_area && s->geometry != SABOT_GEOM_PLANAR) {
+    PetscInt nloc;
+    PetscCall(VecGetLocalSize(s->f.work[0], &nloc));
+    Aswept.assign(A[0], A[0] + nloc);
+    const PetscBool sph = (PetscBool)(s->geometry == SABOT_GEOM_SPHERICAL);
+    const PetscReal *xf = s->axis[0].xf.data();
+    PetscInt gh[3] = {ghi[0], ghi[1], ghi[2]};
+    SabotForBox(b, glo, gh, [&](PetscInt i, PetscInt, PetscInt, PetscInt o) {
+      const PetscReal r = xf[i + SABOT_GHOST];
+      if (r == 0) return;
+      const PetscReal a = u0[0][o] * dt / r; /* d / r: signed, the same for a mirrored ghost face */
+      Aswept[o] *= sph ? 1 + a + a * a / 3 : 1 + 0.5 * a;
+    });
+    A[0] = Aswept.data();
+  }
   /* -sabot_q_tensor: the radial axis's viscosity has no hoop component. A cell's q acts on its low
      and high faces through qlo and qhi, and does the work -q (qhi u_hi - qlo u_lo) dt: both are
      Abar = V / dr (the cell's mean cross-section) away from the axis; the cell on r = 0 keeps the
@@ -405,6 +430,7 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
     PetscCall(VecRestoreArray(s->f.q[d], &q[d]));
     PetscCall(VecRestoreArray(s->f.flux[d], &flux[d]));
     PetscCall(VecRestoreArray(s->f.dv[d], &dv[d]));
+    if (d == 0) A[0] = Ageo0;
     PetscCall(VecRestoreArrayRead(s->f.work[d], &A[d]));
   }
   for (PetscInt m = 0; m < nm; m++) {

@@ -9,7 +9,8 @@ rho = 4^j (4, 16, 64 for j = 1, 2, 3), e = 1/2; ahead of it rho = (1 + t/r)^(j-1
 
 Also (below): 1D cylindrical and spherical runs with both forms of the viscosity on the radial axis
 (-sabot_q_tensor), the r-z case with the tensor form, and the Cartesian cylindrical case with
-Christensen's limiter (-sabot_q_limiter christensen), each against the default.
+Christensen's limiter (-sabot_q_limiter christensen), each against the default; and the order of
+accuracy of the smooth convergent inflow ahead of the 1D shocks, with and without -sabot_swept_area.
 
 Resolutions (each run well under the 90 s budget): 1D 200 cells, 2D 100^2, 3D 40^3 on [0,1]^d, i.e.
 dx = 0.005, 0.01, 0.025 (40, 20 and 8 cells from the centre to the shock).
@@ -172,11 +173,11 @@ print(f"# planar 1D: wall-heating cell rho[0] = {d1.fields['density'][0]:.3f} (e
 # The same j = 2, 3 flows without a second grid direction: what is left is the radial axis. With
 # -sabot_q_tensor the viscosity on a radial axis has no hoop component; with the scalar form (the
 # default: q times the volume change, which includes the hoop convergence u/r) the shocked gas is overheated
-# in proportion to the shock's width over its radius and the shock leads by more (measured when
-# this was written: cylindrical +1.45 / +0.76 cells, spherical +2.62 / +1.09 cells, scalar / tensor).
-# Bounds: cylindrical within one cell; spherical within 1.25 cells (the issue asks one; the rest of
-# the lead is the first-order plateau deficit, 6 %, explained above); and the tensor form's lead at
-# most 0.6 of the scalar form's, so the option is seen to act.
+# in proportion to the shock's width over its radius and the shock leads by more. Measured (session 16,
+# with the swept area, the 1D default since then): cylindrical +1.25 / +0.57 cells, spherical +2.18 /
+# +0.84 cells, scalar / tensor; before the swept area +1.44 / +0.75 and +2.59 / +1.08.
+# Bounds: the issue's one cell with the tensor form, and its lead at most 0.6 of the scalar form's, so
+# the option is seen to act.
 lead1d = {}
 for geom, j in (("cylindrical", 2), ("spherical", 3)):
     for qt in ("1", "0"):
@@ -186,12 +187,47 @@ for geom, j in (("cylindrical", 2), ("spherical", 3)):
         lead1d[geom, qt] = (Rn - R_EXACT) / dx
         print(f"# 1D {geom}, q_tensor {qt}: plateau {plateau_mean(d):.3f} (exact {4 ** j}), "
               f"shock {lead1d[geom, qt]:+.2f} cells")
-    bound = 1.0 if j == 2 else 1.25
-    C.check(abs(lead1d[geom, "1"]) <= bound,
-            f"{geom} 1D 200: shock {lead1d[geom, '1']:+.2f} cells from the exact r = {R_EXACT}, |.| <= {bound}")
+    C.check(abs(lead1d[geom, "1"]) <= 1.0,
+            f"{geom} 1D 200 (-sabot_q_tensor): shock {lead1d[geom, '1']:+.2f} cells from the exact r = {R_EXACT}, |.| <= 1")
     C.check(abs(lead1d[geom, "1"]) <= 0.6 * abs(lead1d[geom, "0"]),
             f"{geom} 1D 200: the hoop-free viscosity's lead {lead1d[geom, '1']:+.2f} cells <= 0.6 x the scalar "
             f"form's {lead1d[geom, '0']:+.2f}")
+
+# ---- the smooth convergent inflow ahead of the shock, 1D cylindrical and spherical -----------
+# Ahead of the shock the exact flow is smooth: u = -1, rho = (1 + t/r)^(j-1). A second-order scheme's
+# error there must fall 4 times when dx is halved. With the flux A u dt a radial face counts the volume
+# of a slab of its own area, not the volume it sweeps between r and r + u dt (A u dt (1 + u dt/(2r)) in
+# a cylinder, A u dt (1 + u dt/r + (u dt)^2/(3r^2)) in a sphere), an error of order dt/r in each step's
+# volume change that piles up as density in a convergent flow: first order (measured when this was
+# written, 200 -> 400 cells: spherical 8.0e-4 -> 4.1e-4, cylindrical 2.0e-4 -> 1.0e-4).
+# -sabot_swept_area (the 1D default since session 16) pushes and sweeps with the face's mean area over
+# the step (spherical 5.3e-6 -> 1.3e-6, cylindrical 1.2e-6 -> 3.2e-7). Asserted: the mean |rho/rho_exact - 1| over
+# 0.3 < r < 0.6 at t = 0.3 falls by at least 3 from 200 to 400 cells with it and is below 2e-5 at 200
+# cells (40 times under the old flux's); without it, the old first order (ratio below 2.5) is seen; and
+# with it total energy minus the boundary work stays constant to 1e-12 (the forces push with the area
+# the fluxes sweep with, so p dV is still their work).
+def smooth_error(geom, j, n, extra=()):
+    t = 0.3
+    d = solve("noh_planar", n, 1, ["-sabot_geometry", geom, "-sabot_max_time", str(t)] + list(extra))
+    r = np.abs(d.x)
+    sel = (r > 0.3) & (r < 0.6)
+    return float(np.mean(np.abs(d.fields["density"][sel] / (1 + t / r[sel]) ** (j - 1) - 1)))
+
+
+for geom, j in (("cylindrical", 2), ("spherical", 3)):
+    e200, e400 = smooth_error(geom, j, 200), smooth_error(geom, j, 400)
+    o200, o400 = (smooth_error(geom, j, n, ["-sabot_swept_area", "0"]) for n in (200, 400))
+    print(f"# 1D {geom} smooth inflow: error {e200:.2e} -> {e400:.2e} (swept area), {o200:.2e} -> {o400:.2e} (A u dt)")
+    C.check(e200 / e400 >= 3.0 and e200 <= 2e-5,
+            f"{geom} 1D smooth inflow: error {e200:.2e} at 200 cells <= 2e-5, falls {e200 / e400:.2f} x to 400 >= 3 (second order)")
+    C.check(o200 / o400 < 2.5 and o200 >= 40 * e200,
+            f"{geom} 1D smooth inflow with -sabot_swept_area 0: {o200:.2e} -> {o400:.2e}, ratio {o200 / o400:.2f} < 2.5 "
+            f"(first order), {o200 / e200:.0f} x the swept area's")
+dh, _ = run(opts_file("options/problems/noh_planar.opts") + ["-sabot_geometry", "spherical", "-da_grid_x", "200"],
+            name="noh-sph-energy", history=True)
+hist = np.genfromtxt(dh.history, delimiter=",", names=True)
+drift = np.abs(hist["total_minus_boundary_work"] - hist["total_minus_boundary_work"][0]).max() / hist["total"][0]
+C.check(drift <= 1e-12, f"spherical 1D 200 (swept area): total energy - boundary work constant to {drift:.1e} <= 1e-12 of E0")
 
 # ---- cylindrical, 2D planar quarter, 100^2 ---------------------------------------------------
 d2, res2 = case("cylindrical 2D 100^2", "noh_cylindrical", 100, 2, 2, 0.156, coarse=50)
