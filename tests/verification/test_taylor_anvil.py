@@ -42,7 +42,9 @@ What is asserted, and why the bounds are what they are:
     r-z run on the same grid is 11 % short of the converged Lagrangian length: too coarse to
     compare with a measurement); item 4 compares it with r-z.
  4. r-z and 3D on the same 0.8 mm grid agree: length within one cell (0.8 mm), foot diameter within
-    3.5 cells: the same physics on the two grids; the 3D rod's surface is a staircase of mixed
+    3.5 cells, the foot compared by the median over -sabot_cfl 0.68 / 0.70 / 0.72 of each grid (since
+    session 16, which found the coarse 3D foot at 15.80 / 18.03 / 17.77 mm for these three, r-z 15.63
+    / 15.63 / 14.85; at 0.4 mm the r-z foot moves by 2 mm between CFL 0.69 and 0.70, README): the same physics on the two grids; the 3D rod's surface is a staircase of mixed
     cells, the r-z one is smooth in the hoop direction. The 3D foot (the disc of the area of the
     cells at vf >= 0.5) spreads more, its thin rim a ragged one-cell sheet on this grid: 18.03
     against 15.63 mm (3.0 cells); on 0.6 mm cells 16.80 against 15.31 (2.5 cells) and on 0.4 mm
@@ -173,10 +175,26 @@ if q.returncode == 0:
                 f"{rd:.3f} within 8 %")
 a, b = res.get("r-z 0.8 mm"), res.get("3D 0.8 mm")
 if a and b:
-    dl, dd = b["length"] - a["length"], b["foot_diameter"] - a["foot_diameter"]
+    dl = b["length"] - a["length"]
     C.check(abs(dl) <= CELL, f"r-z and 3D lengths agree on the 0.8 mm grid: {a['length'] * 1e3:.2f} vs {b['length'] * 1e3:.2f} mm "
             f"({dl * 1e3:+.2f} mm, within one cell {CELL * 1e3:.1f} mm)")
-    C.check(abs(dd) <= 3.5 * CELL, f"r-z and 3D foot diameters agree on the 0.8 mm grid: {a['foot_diameter'] * 1e3:.2f} vs "
-            f"{b['foot_diameter'] * 1e3:.2f} mm ({dd * 1e3:+.2f} mm, within 3.5 cells)")
+    # The foot of the ragged coarse rims jumps by up to 3 cells with a 3 % change of the CFL number
+    # (3D: 15.80 / 18.03 / 17.77 mm at 0.68 / 0.70 / 0.72 when this was written), so the two grids are
+    # compared by the median of three CFL numbers; the spread is printed.
+    feet = {}
+    for label, opts in (("r-z 0.8 mm", RUNS[1][2]), ("3D 0.8 mm", RUNS[2][2])):
+        f = [res[label]["foot_diameter"]]
+        for cfl in ("0.68", "0.72"):
+            d, p = sr.run(opts + ["-sabot_cfl", cfl], name="taylor-cfl" + cfl + label.replace(" ", "").replace(".", ""), check=False)
+            C.check(p.returncode == 0 and d is not None, f"{label}, -sabot_cfl {cfl}: runs to the end (exit {p.returncode})")
+            if d is not None:
+                f.append(taylor_measure.measure(d, "cu")["foot_diameter"])
+        feet[label] = f
+        print(f"  {label}: foot diameter at CFL 0.70 / 0.68 / 0.72: {' / '.join(f'{x * 1e3:.2f}' for x in f)} mm, "
+              f"median {np.median(f) * 1e3:.2f} mm")
+    fa, fb = float(np.median(feet["r-z 0.8 mm"])), float(np.median(feet["3D 0.8 mm"]))
+    dd = fb - fa
+    C.check(abs(dd) <= 3.5 * CELL, f"r-z and 3D foot diameters agree on the 0.8 mm grid (medians over CFL 0.68, 0.70, 0.72): "
+            f"{fa * 1e3:.2f} vs {fb * 1e3:.2f} mm ({dd * 1e3:+.2f} mm, within 3.5 cells)")
 print(f"runtime {time.time() - T0:.1f} s")
 C.finish()
