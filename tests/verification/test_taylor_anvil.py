@@ -27,7 +27,10 @@ What is asserted, and why the bounds are what they are:
  1. the rod has come to rest: its centre-of-mass speed at 80 us is below 5 % of the impact speed
     (9.5 m/s; what is left is the elastic rebound and ringing, a few m/s). Otherwise the
     lengths below would not be final.
- 2. r-z (0.2 mm) against the experiment: length within 8 %, foot diameter within 12 %. The bounds
+ 2. r-z (0.2 mm) against the experiment: length within 8 %, foot diameter within 12 %, the foot taken
+    as the median over -sabot_cfl 0.68 / 0.70 / 0.72 since session 16 (measured then: 14.20 / 14.30 /
+    13.75 mm, median 14.20; a single run's rim of partly filled cells moves it by +-0.3 mm here and
+    by 2 mm at 0.4 mm; item 7 compares the same median). The bounds
     are wide because the model itself overshoots both: the Lagrangian code of item 7, with the
     same Johnson-Cook copper, converges to a length of 17.4 mm, +7 %, and a foot of 14.6-14.8 mm,
     +8 %; sabot gives 17.19 / 14.30 mm (+6.1 %, +5.4 %; 16.83 / 14.91 before session 15, whose
@@ -131,8 +134,6 @@ for label, nranks, opts, tol_l, tol_d in RUNS:
     if tol_l is not None:
         C.check(abs(m["length"] / LEXP - 1) <= tol_l, f"{label}: final length {m['length'] * 1e3:.2f} mm within {tol_l:.0%} of "
                 f"the experiment's {LEXP * 1e3:.2f} mm ({m['length'] / LEXP - 1:+.3f})")
-        C.check(abs(m["foot_diameter"] / DEXP - 1) <= tol_d, f"{label}: foot diameter {m['foot_diameter'] * 1e3:.2f} mm within "
-                f"{tol_d:.0%} of the experiment's {DEXP * 1e3:.2f} mm ({m['foot_diameter'] / DEXP - 1:+.3f})")
     # to 60 us: on the 0.2 mm grid the wall jet (item 5) reaches the far wall, climbs it and starts
     # to leave through the outflow top at 70.6 us (0.3 % of the copper by 80 us, printed above)
     early = h["time"] <= 60e-6
@@ -146,6 +147,29 @@ for label, nranks, opts, tol_l, tol_d in RUNS:
     de_up, de = float(np.max(E / E[0] - 1)), float(np.max(np.abs(E / E[0] - 1)))
     C.check(de_up <= 1e-8 and de <= 1e-5, f"{label}: no energy created: E - W never above its initial value by more than 1e-8 "
             f"(largest {de_up:+.1e}), conserved to {de:.1e} <= 1e-5")
+
+
+def foot_spread(label, nranks, opts):
+    """The foot diameter of run `label` (CFL 0.70, above) and of the same run at -sabot_cfl 0.68 and
+    0.72: the rim of partly filled cells makes a single run's foot jump by up to a few cells (items 2, 4)."""
+    f = [res[label]["foot_diameter"]]
+    for cfl in ("0.68", "0.72"):
+        d, p = sr.run(opts + ["-sabot_cfl", cfl], name="taylor-cfl" + cfl + label.replace(" ", "").replace(".", "").replace("-", ""),
+                      nranks=nranks, check=False)
+        C.check(p.returncode == 0 and d is not None, f"{label}, -sabot_cfl {cfl}: runs to the end (exit {p.returncode})")
+        if d is not None:
+            f.append(taylor_measure.measure(d, "cu")["foot_diameter"])
+    print(f"  {label}: foot diameter at CFL 0.70 / 0.68 / 0.72: {' / '.join(f'{x * 1e3:.2f}' for x in f)} mm, "
+          f"median {np.median(f) * 1e3:.2f} mm")
+    return float(np.median(f))
+
+
+FOOT = {}
+if "r-z 0.2 mm" in res:
+    FOOT["r-z 0.2 mm"] = foot_spread("r-z 0.2 mm", RUNS[0][1], RUNS[0][2])
+    fd, tol_d = FOOT["r-z 0.2 mm"], RUNS[0][4]
+    C.check(abs(fd / DEXP - 1) <= tol_d, f"r-z 0.2 mm: foot diameter (median over CFL 0.68, 0.70, 0.72) {fd * 1e3:.2f} mm within "
+            f"{tol_d:.0%} of the experiment's {DEXP * 1e3:.2f} mm ({fd / DEXP - 1:+.3f})")
 # 7. the same Johnson-Cook copper in an independent Lagrangian code (scripts/independent/taylor_rz.cpp,
 #    written without sabot's sources; README there): its own checks, then 0.4 mm zones (about 2 s)
 EXE, q = sr.build_independent("taylor_rz")
@@ -165,13 +189,13 @@ if q.returncode == 0:
     if ok and a:
         lag_l, lag_d = float(m.group(1)) * 1e-3, float(f.group(1)) * 1e-3
         ratio = a["length"] / lag_l
-        rd = a["foot_diameter"] / lag_d
+        rd = FOOT.get("r-z 0.2 mm", a["foot_diameter"]) / lag_d
         print(f"  Lagrangian (taylor_rz, 0.4 mm): length {lag_l * 1e3:.2f} mm ({lag_l / LEXP - 1:+.3f} vs experiment), largest "
               f"node diameter {lag_d * 1e3:.2f} mm ({lag_d / DEXP - 1:+.3f}); sabot r-z 0.2 mm / Lagrangian: length {ratio:.3f}, "
               f"foot {rd:.3f}")
         C.check(0.94 <= ratio <= 1.02, f"sabot r-z 0.2 mm length against the Lagrangian code's for the same model: "
                 f"{ratio:.3f} in [0.94, 1.02]")
-        C.check(abs(rd - 1) <= 0.08, f"sabot r-z 0.2 mm foot diameter against the Lagrangian code's largest node diameter: "
+        C.check(abs(rd - 1) <= 0.08, f"sabot r-z 0.2 mm foot diameter (median over CFL 0.68, 0.70, 0.72) against the Lagrangian code's largest node diameter: "
                 f"{rd:.3f} within 8 %")
 a, b = res.get("r-z 0.8 mm"), res.get("3D 0.8 mm")
 if a and b:
@@ -181,18 +205,7 @@ if a and b:
     # The foot of the ragged coarse rims jumps by up to 3 cells with a 3 % change of the CFL number
     # (3D: 15.80 / 18.03 / 17.77 mm at 0.68 / 0.70 / 0.72 when this was written), so the two grids are
     # compared by the median of three CFL numbers; the spread is printed.
-    feet = {}
-    for label, opts in (("r-z 0.8 mm", RUNS[1][2]), ("3D 0.8 mm", RUNS[2][2])):
-        f = [res[label]["foot_diameter"]]
-        for cfl in ("0.68", "0.72"):
-            d, p = sr.run(opts + ["-sabot_cfl", cfl], name="taylor-cfl" + cfl + label.replace(" ", "").replace(".", ""), check=False)
-            C.check(p.returncode == 0 and d is not None, f"{label}, -sabot_cfl {cfl}: runs to the end (exit {p.returncode})")
-            if d is not None:
-                f.append(taylor_measure.measure(d, "cu")["foot_diameter"])
-        feet[label] = f
-        print(f"  {label}: foot diameter at CFL 0.70 / 0.68 / 0.72: {' / '.join(f'{x * 1e3:.2f}' for x in f)} mm, "
-              f"median {np.median(f) * 1e3:.2f} mm")
-    fa, fb = float(np.median(feet["r-z 0.8 mm"])), float(np.median(feet["3D 0.8 mm"]))
+    fa, fb = foot_spread("r-z 0.8 mm", RUNS[1][1], RUNS[1][2]), foot_spread("3D 0.8 mm", RUNS[2][1], RUNS[2][2])
     dd = fb - fa
     C.check(abs(dd) <= 3.5 * CELL, f"r-z and 3D foot diameters agree on the 0.8 mm grid (medians over CFL 0.68, 0.70, 0.72): "
             f"{fa * 1e3:.2f} vs {fb * 1e3:.2f} mm ({dd * 1e3:+.2f} mm, within 3.5 cells)")
