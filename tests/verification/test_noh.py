@@ -56,7 +56,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sabot_run import Checks, opts_file, run  # noqa: E402
+from sabot_run import Checks, differing_fields, opts_file, run  # noqa: E402
 from exact import noh  # noqa: E402
 
 GAMMA = 5.0 / 3.0
@@ -228,6 +228,11 @@ dh, _ = run(opts_file("options/problems/noh_planar.opts") + ["-sabot_geometry", 
 hist = np.genfromtxt(dh.history, delimiter=",", names=True)
 drift = np.abs(hist["total_minus_boundary_work"] - hist["total_minus_boundary_work"][0]).max() / hist["total"][0]
 C.check(drift <= 1e-12, f"spherical 1D 200 (swept area): total energy - boundary work constant to {drift:.1e} <= 1e-12 of E0")
+# the swept area reads each face's start-of-step velocity, ghosts included: the same on 3 ranks, bitwise
+d3, _ = run(opts_file("options/problems/noh_planar.opts") + ["-sabot_geometry", "spherical", "-da_grid_x", "200"],
+            nranks=3, name="noh-sph-energy")
+diff = differing_fields(dh, d3)
+C.check(not diff, f"spherical 1D 200 (swept area): 3 ranks bitwise equal to 1 rank (differing: {diff or 'none'})")
 
 # ---- cylindrical, 2D planar quarter, 100^2 ---------------------------------------------------
 d2, res2 = case("cylindrical 2D 100^2", "noh_cylindrical", 100, 2, 2, 0.156, coarse=50)
