@@ -66,6 +66,8 @@ struct SabotAxis {
   std::vector<PetscReal> fa;             /* face measure: 1, or 2 pi r on the r axis in r-z, ... */
   std::vector<PetscReal> cvm;            /* measure of [xc(i-1), xc(i)], the face control volume's extent */
   std::vector<PetscReal> cw;             /* share of cvm(i) in cell i, measure of [xf(i), xc(i)] / cvm(i); 1 - cw(i) in cell i-1 */
+  std::vector<PetscReal> wlo, whi;       /* shares of cell i's measure below and above its centre (1/2 each on a planar axis) */
+  PetscBool              cv_measure = PETSC_FALSE; /* face control-volume masses from the half cells' measures (radial axis; see SabotFaceMass) */
   PetscReal              fine[2] = {0, 0}; /* graded grid: uniform fine cells in [fine0, fine1] */
   PetscReal              growth  = 1.0;    /* graded grid: cell-size ratio outside the fine region */
   SabotBCType            bc[2]   = {SABOT_BC_REFLECT, SABOT_BC_REFLECT};
@@ -231,6 +233,7 @@ struct _p_Sabot {
   SabotLimiterType limiter = SABOT_LIMITER_MC;
   PetscBool        predictor = PETSC_TRUE, ke_fix = PETSC_TRUE;
   SabotQLimiter    q_limiter = SABOT_QLIMITER_NONE;
+  PetscBool        cv_measure = PETSC_FALSE; /* radial face control volumes from the half cells' measures (see SabotFaceMass) */
   PetscBool        swept_area = PETSC_FALSE; /* radial faces' force and flux area: the mean area over the step's motion (see lagrange.cpp); default on in 1D cylindrical and spherical */
   PetscBool        q_tensor = PETSC_FALSE; /* viscosity without a hoop component on the radial axis (see lagrange.cpp) */
   PetscBool         normal_share  = PETSC_FALSE; /* the normal and hoop deviatoric forces of a face scaled by its strength-bearing share, as the shear (stress.cpp) */
@@ -284,6 +287,18 @@ PETSC_EXTERN PetscLogEvent SABOT_Step, SABOT_TimeStep, SABOT_Lagrange, SABOT_Rem
 
 /* grid/grid.cpp */
 PETSC_INTERN PetscErrorCode SabotAxisBuild(SabotAxis *, PetscInt d, SabotGeometry, MPI_Comm);
+
+/* Mass of the control volume of face i along axis ax (local index i without the ghost offset), whose
+   lower and upper cells hold the masses ML and MR: the upper half of the lower cell and the lower half
+   of the upper cell: half of each cell, or on a radial axis with -sabot_cv_measure each half cell by
+   its measure, so that the faces' masses are where the cells' mass is (the cell on r = 0 gives 3/4 of
+   its mass to its outer face in r-z, 7/8 in a sphere). The Lagrangian step, the
+   stress and friction forces, the momentum remap and the kinetic energy all use it. */
+static inline PetscReal SabotFaceMass(const SabotAxis &ax, PetscInt i, PetscReal ML, PetscReal MR)
+{
+  if (!ax.cv_measure) return 0.5 * (ML + MR);
+  return ax.whi[i - 1 + SABOT_GHOST] * ML + ax.wlo[i + SABOT_GHOST] * MR;
+}
 PETSC_INTERN PetscErrorCode SabotGradedFaces(PetscInt n, PetscReal lo, PetscReal hi, PetscReal a, PetscReal b, PetscReal growth, PetscReal *xf);
 /* bc/boundary.cpp */
 PETSC_INTERN PetscErrorCode SabotGhostScatterCreate(DM, SabotGhostScatter *);

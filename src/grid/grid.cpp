@@ -174,6 +174,16 @@ PetscErrorCode SabotAxisBuild(SabotAxis *ax, PetscInt d, SabotGeometry geom, MPI
         hlo[g + n + k - 1] = hhi[g + n - k];
         hhi[g + n + k - 1] = hlo[g + n - k];
       }
+    ax->wlo.assign(len, 0.5);
+    ax->whi.assign(len, 0.5);
+    if (radial)
+      for (PetscInt s = 0; s < len - 1; s++) {
+        const PetscReal t = hlo[s] + hhi[s];
+        if (t > 0) {
+          ax->wlo[s] = hlo[s] / t;
+          ax->whi[s] = hhi[s] / t;
+        }
+      }
     ax->cw.assign(len, 0.5);
     for (PetscInt s = 1; s < len - 1; s++) {
       const PetscReal t = hhi[s - 1] + hlo[s];

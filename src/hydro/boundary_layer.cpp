@@ -764,7 +764,7 @@ PetscErrorCode SabotSlideForces(Sabot s, PetscScalar *const u[], const PetscScal
       if (F[o - st] == 0 && F[o] == 0) return; /* adding a zero would change nothing but a -0 */
       const PetscInt I[3] = {i, j, k};
       if (s->axis[d].bc[0] != SABOT_BC_PERIODIC && I[d] == 0) return;
-      const PetscReal mf = 0.5 * (M[o - st] + M[o]);
+      const PetscReal mf = SabotFaceMass(s->axis[d], I[d], M[o - st], M[o]);
       if (mf > 0) u[d][o] += dt * 0.5 * (F[o - st] + F[o]) / mf;
     };
     /* the owned cells with a force lie in [mlo, mhi), so the faces with one in [mlo, mhi + 1) along

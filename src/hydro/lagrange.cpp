@@ -300,7 +300,7 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
       const PetscInt st = b.st[d];
       SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
         const PetscInt  I[3] = {i, j, k};
-        const PetscReal mf   = 0.5 * (M[o - st] + M[o]);
+        const PetscReal mf   = SabotFaceMass(s->axis[d], I[d], M[o - st], M[o]);
         if (s->axis[d].bc[0] != SABOT_BC_PERIODIC && I[d] == 0) return; /* boundary face: set by its condition */
         if (!(mf > 0)) return;
         if (qhoopless(d)) u[d][o] = u0[d][o] - dt * (A[d][o] * (P[o] - P[o - st]) + (qlo(d, I[d], o) * q[d][o] - qhi(d, I[d] - 1, o - st) * q[d][o - st])) / mf;

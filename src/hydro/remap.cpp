@@ -374,10 +374,11 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   if (s->slide.layer && s->slide.on && s->slide.remap_tangential) PetscCall(VecGetArrayRead(s->slide.layer, &lay));
 
   /* face control-volume mass from the pre-sweep cell masses; boundary faces own half a cell */
+  const PetscBool  cvm = axc.cv_measure;
   auto cvmass = [&](PetscInt ic, PetscInt o) {
-    if (cwall && ic == 0) return 0.5 * Mpre[o];
-    if (cwall && ic == nc) return 0.5 * Mpre[o - stc];
-    return 0.5 * (Mpre[o - stc] + Mpre[o]);
+    if (cwall && ic == 0) return (cvm ? axc.wlo[g] : 0.5) * Mpre[o];
+    if (cwall && ic == nc) return (cvm ? axc.whi[nc - 1 + g] : 0.5) * Mpre[o - stc];
+    return SabotFaceMass(axc, ic, Mpre[o - stc], Mpre[o]);
   };
   /* positions of the c-face values along d, and the width of their control volumes */
   const PetscReal *pos = (c == d) ? axd.xf.data() + g : axd.xc.data() + g;
@@ -390,14 +391,19 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
     const PetscInt I[3] = {i, j, k}, ic = I[c], id = I[d];
     PetscReal      h;
+    /* the side of a control volume inside a cell takes the flux that keeps each half cell's mass its
+       share of the cell's (SabotFaceMass): at the centre of cell X (c == d), whi(X) times the flux
+       through X's low face plus wlo(X) times that through its high face; across a d-face (c != d),
+       each cell's flux times the share of its half in the control volume */
     if (c == d) {
       if (dwall && id == 0) h = MF[o];
       else if (dwall && id == nd + 1) h = MF[o - std_];
+      else if (cvm) h = axc.whi[id - 1 + g] * MF[o - stc] + axc.wlo[id - 1 + g] * MF[o];
       else h = 0.5 * (MF[o - stc] + MF[o]);
     } else {
-      if (cwall && ic == 0) h = 0.5 * MF[o];
-      else if (cwall && ic == nc) h = 0.5 * MF[o - stc];
-      else h = 0.5 * (MF[o - stc] + MF[o]);
+      if (cwall && ic == 0) h = (cvm ? axc.wlo[g] : 0.5) * MF[o];
+      else if (cwall && ic == nc) h = (cvm ? axc.whi[nc - 1 + g] : 0.5) * MF[o - stc];
+      else h = SabotFaceMass(axc, ic, MF[o - stc], MF[o]);
     }
     H[o] = h;
     if (h == 0) {

@@ -196,7 +196,7 @@ PetscErrorCode SabotStressForces(Sabot s, PetscScalar *const u[], const PetscSca
     SabotForBox(b, lo, hi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
       const PetscInt I[3] = {i, j, k};
       if (s->axis[d].bc[0] != SABOT_BC_PERIODIC && I[d] == 0) return;
-      const PetscReal mf = 0.5 * (M[o - st] + M[o]);
+      const PetscReal mf = SabotFaceMass(s->axis[d], I[d], M[o - st], M[o]);
       if (!(mf > 0)) return;
       PetscReal F = A[d][o] * (sd[d][o] - sd[d][o - st]), Fn = F, Fs = 0; /* all; normal and hoop; shear */
       sl          = layer && near[o];

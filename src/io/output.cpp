@@ -426,9 +426,9 @@ PetscErrorCode SabotGlobalSums(Sabot s, PetscReal *mass, PetscReal mom[3], Petsc
     SabotForBox(b, l, h, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
       const PetscInt I[3] = {i, j, k};
       PetscReal      mc;
-      if (wall && I[c] == 0) mc = 0.5 * M[o];
-      else if (wall && I[c] == ax.n) mc = 0.5 * M[o - b.st[c]];
-      else mc = 0.5 * (M[o - b.st[c]] + M[o]);
+      if (wall && I[c] == 0) mc = (ax.cv_measure ? ax.wlo[SABOT_GHOST] : 0.5) * M[o];
+      else if (wall && I[c] == ax.n) mc = (ax.cv_measure ? ax.whi[ax.n - 1 + SABOT_GHOST] : 0.5) * M[o - b.st[c]];
+      else mc = SabotFaceMass(ax, I[c], M[o - b.st[c]], M[o]);
       loc[1 + c] += mc * u[o];
       loc[4] += 0.5 * mc * u[o] * u[o];
     });

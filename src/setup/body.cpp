@@ -453,7 +453,8 @@ PetscErrorCode SabotInitialize(Sabot s)
   PetscCall(SabotMatStateRestore(s, &ms));
 
   /* face velocities: the control volume of a face is half of each neighbouring cell, each half
-     holding half of its cell's mass (as the remap and the accelerations count it). So: the
+     holding its share of its cell's mass (as the remap and the accelerations count it, SabotFaceMass:
+     half, or on a radial axis the half's measure). So: the
      density-weighted velocity over each half, or the cell's own mean velocity where its material
      lies entirely in the other half, weighted by the cells' masses. */
   for (PetscInt c = 0; c < dim; c++) {
@@ -491,7 +492,8 @@ PetscErrorCode SabotInitialize(Sabot s)
           dH += w * s->body[ob].density;
         });
         const PetscReal v = dH > 0 ? nH / dH : nF / dF;
-        const PetscReal M = dF / wF * ax.cm[ic + g]; /* proportional to the cell's mass */
+        PetscReal M = dF / wF * ax.cm[ic + g]; /* proportional to the cell's mass */
+        if (ax.cv_measure) M *= side ? ax.wlo[ic + g] : ax.whi[ic + g]; /* its half's share (SabotFaceMass) */
         num += M * v;
         den += M;
       }
