@@ -232,6 +232,7 @@ struct _p_Sabot {
   PetscReal        q_quadratic = 0.75, q_linear = 0.1; /* see README: Sod and Noh against these */
   SabotLimiterType limiter = SABOT_LIMITER_MC;
   PetscBool        predictor = PETSC_TRUE, ke_fix = PETSC_TRUE;
+  PetscBool        ke_fix_emptied = PETSC_FALSE; /* a face's remap KE loss all to its other cell when the sweep empties one (see remap.cpp) */
   SabotQLimiter    q_limiter = SABOT_QLIMITER_NONE;
   PetscBool        cv_measure = PETSC_FALSE; /* radial face control volumes from the half cells' measures (see SabotFaceMass) */
   PetscBool        swept_area = PETSC_FALSE; /* radial faces' force and flux area: the mean area over the step's motion (see lagrange.cpp); default on in 1D cylindrical and spherical */

@@ -480,6 +480,17 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
       PetscReal       wl = Ml > 0 ? Mpre[o] / Ml : 0.5, wr = Mr > 0 ? Mpre[o] / Mr : 0.5;
       if (cwall && ic == 0) wl = 1.0;
       if (cwall && ic == nc - 1) wr = 1.0;
+      if (s->ke_fix_emptied) {
+        /* -sabot_ke_fix_emptied: a cell this sweep empties cannot hold heat (SabotRemap skips it);
+           its share of a face's loss goes to the face's other cell */
+        auto post = [&](PetscInt x) { return Mpre[x] + MF[x] - MF[x + std_] > 0; };
+        const bool here = post(o);
+        if (!here) wl = wr = 0.0;
+        else {
+          if (!(cwall && ic == 0) && !post(o - stc)) wl = 1.0;
+          if (!(cwall && ic == nc - 1) && !post(o + stc)) wr = 1.0;
+        }
+      }
       dE[o] += wl * KE[o] + wr * KE[o + stc];
     });
   }
