@@ -483,7 +483,10 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
       if (s->ke_fix_emptied) {
         /* -sabot_ke_fix_emptied: a cell this sweep empties cannot hold heat (SabotRemap skips it);
            its share of a face's loss goes to the face's other cell */
-        auto post = [&](PetscInt x) { return Mpre[x] + MF[x] - MF[x + std_] > 0; };
+        auto post = [&](PetscInt x) { /* left with more than a trace (RemapMaterials drops those below 1e-14) */
+          const PetscReal mp = Mpre[x] + MF[x] - MF[x + std_];
+          return mp > 1e-12 * (Mpre[x] + PetscAbsReal(MF[x]) + PetscAbsReal(MF[x + std_]));
+        };
         const bool here = post(o);
         if (!here) wl = wr = 0.0;
         else {

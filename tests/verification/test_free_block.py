@@ -91,5 +91,25 @@ for label, opts, s, vol, moms in CASES:
     C.check(de <= 1e-6 * E0 and up <= 1e-12 * E0,
             f"{label}: energy conserved: largest |E - E(0)| {de / E0:.1e} E0 <= 1e-6 E0, never above E(0) by more than "
             f"1e-12 E0 ({up / E0:+.1e})")
+    if label == "2D planar":
+        drift_default = de
+# -sabot_ke_fix_emptied (off by default): the kinetic energy the remap loses at a face whose one cell
+# the sweep empties goes to the other cell instead of being dropped with the emptied one (README,
+# Known defects). The 2D block's whole energy drift is that loss (3.2e-8 J of 2.6 J when this was
+# written, 1.5e-9 J with the option); it must fall at least tenfold, with the body as above.
+label, opts, s, vol, moms = CASES[0]
+d, _ = run(opts + MAT + ["-blk_stress_deviator", ",".join(repr(x) for x in s), "-sabot_ke_fix_emptied"], name="free-2D-emptied",
+           history=True)
+h = sr.read_history(d.history)
+E = h["total_minus_boundary_work"]
+de_opt = float(np.abs(E - E[0]).max())
+C.check(de_opt <= 0.1 * drift_default, f"2D planar, -sabot_ke_fix_emptied: energy drift {de_opt:.2e} J <= 0.1 x the default's "
+        f"{drift_default:.2e} J")
+E0 = vol * 2 * s[3] ** 2 / (4 * G)
+M = float(h["mass"][0])
+pmax = max(float(np.abs(h[m]).max()) for m in moms)
+C.check(float(h["kinetic"].max()) <= E0 and pmax <= 1e-12 * M * np.sqrt(2 * E0 / M),
+        f"2D planar, -sabot_ke_fix_emptied: largest KE {h['kinetic'].max() / E0:.3f} E0 <= E0, momentum {pmax:.1e} kg m/s "
+        f"<= 1e-12 M v_ref")
 print(f"runtime {time.time() - T0:.1f} s")
 C.finish()
