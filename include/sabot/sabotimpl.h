@@ -249,6 +249,7 @@ struct _p_Sabot {
   PetscBool        kinematic = PETSC_FALSE; /* some material has kinematic hardening: the cells carry a back stress */
   std::vector<PetscReal> face_drive[3]; /* scratch of SabotStressWork: each face's weighted velocity, and whether the forces move it */
   std::vector<char>      face_moved[3];
+  std::vector<PetscScalar> a_swept;    /* scratch of SabotLagrangeStep: the radial faces' mean areas (-sabot_swept_area) */
   std::vector<PetscReal> face_vel[3];   /* and its unweighted velocity, which the normal and hoop forces drive (not with -sabot_normal_share) */
   std::vector<PetscReal> face_share[3]; /* each face's strength-bearing share (SabotStressForces' scratch) */
   std::vector<PetscReal> corner_weight[9]; /* [3 d + e]: the smaller share of d-face f and f + e, from SabotStressForces to SabotStressWork and SabotStrainRates */
@@ -295,10 +296,17 @@ PETSC_INTERN PetscErrorCode SabotAxisBuild(SabotAxis *, PetscInt d, SabotGeometr
    its measure, so that the faces' masses are where the cells' mass is (the cell on r = 0 gives 3/4 of
    its mass to its outer face in r-z, 7/8 in a sphere). The Lagrangian step, the
    stress and friction forces, the momentum remap and the kinetic energy all use it. */
+/* The share of cell i's mass (local index without the ghost offset) in the control volume of its
+   upper face (upper = true) or its lower face: 1/2, or with -sabot_cv_measure its half's measure. */
+static inline PetscReal SabotHalfShare(const SabotAxis &ax, PetscInt i, bool upper)
+{
+  if (!ax.cv_measure) return 0.5;
+  return upper ? ax.whi[i + SABOT_GHOST] : ax.wlo[i + SABOT_GHOST];
+}
 static inline PetscReal SabotFaceMass(const SabotAxis &ax, PetscInt i, PetscReal ML, PetscReal MR)
 {
   if (!ax.cv_measure) return 0.5 * (ML + MR);
-  return ax.whi[i - 1 + SABOT_GHOST] * ML + ax.wlo[i + SABOT_GHOST] * MR;
+  return SabotHalfShare(ax, i - 1, true) * ML + SabotHalfShare(ax, i, false) * MR;
 }
 PETSC_INTERN PetscErrorCode SabotGradedFaces(PetscInt n, PetscReal lo, PetscReal hi, PetscReal a, PetscReal b, PetscReal growth, PetscReal *xf);
 /* bc/boundary.cpp */

@@ -219,7 +219,7 @@ PetscErrorCode SabotSetUp(Sabot s)
       s->box.xs[d] = xs[d]; s->box.xm[d] = xm[d]; s->box.gs[d] = gs[d]; s->box.gm[d] = gm[d];
       PetscCheck(d >= dim || xm[d] >= SABOT_GHOST, s->comm, PETSC_ERR_USER_INPUT, "Each rank needs at least %d cells per direction; direction %" PetscInt_FMT " has %" PetscInt_FMT " on rank %d: use fewer ranks or more cells", SABOT_GHOST, d, xm[d], s->rank);
       PetscCall(SabotAxisBuild(&s->axis[d], d, d < dim ? s->geometry : SABOT_GEOM_PLANAR, s->comm));
-      s->axis[d].cv_measure = (PetscBool)(d == 0 && d < dim && s->geometry != SABOT_GEOM_PLANAR && s->cv_measure);
+      s->axis[d].cv_measure = (PetscBool)(d == 0 && s->geometry != SABOT_GEOM_PLANAR && s->cv_measure);
     }
     s->box.st[0] = 1;
     s->box.st[1] = gm[0];

@@ -157,15 +157,14 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
      velocity the flux differs from the swept volume at u_half by O(dt^3). On by default in 1D cylindrical
      and spherical; in r-z an option (the split step's missing cross term d_r d_z keeps r-z first order). */
   const PetscScalar *Ageo0 = A[0];
-  std::vector<PetscScalar> Aswept;
   if (s->swept_area && s->geometry != SABOT_GEOM_PLANAR) {
     PetscInt nloc;
     PetscCall(VecGetLocalSize(s->f.work[0], &nloc));
+    std::vector<PetscScalar> &Aswept = s->a_swept; /* kept between steps: no allocation per step */
     Aswept.assign(A[0], A[0] + nloc);
     const PetscBool sph = (PetscBool)(s->geometry == SABOT_GEOM_SPHERICAL);
     const PetscReal *xf = s->axis[0].xf.data();
-    PetscInt gh[3] = {ghi[0], ghi[1], ghi[2]};
-    SabotForBox(b, glo, gh, [&](PetscInt i, PetscInt, PetscInt, PetscInt o) {
+    SabotForBox(b, glo, ghi, [&](PetscInt i, PetscInt, PetscInt, PetscInt o) {
       const PetscReal r = xf[i + SABOT_GHOST];
       if (r == 0) return;
       const PetscReal a = u0[0][o] * dt / r; /* d / r: signed, the same for a mirrored ghost face */

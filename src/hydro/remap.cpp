@@ -376,8 +376,8 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   /* face control-volume mass from the pre-sweep cell masses; boundary faces own half a cell */
   const PetscBool  cvm = axc.cv_measure;
   auto cvmass = [&](PetscInt ic, PetscInt o) {
-    if (cwall && ic == 0) return (cvm ? axc.wlo[g] : 0.5) * Mpre[o];
-    if (cwall && ic == nc) return (cvm ? axc.whi[nc - 1 + g] : 0.5) * Mpre[o - stc];
+    if (cwall && ic == 0) return SabotHalfShare(axc, 0, false) * Mpre[o];
+    if (cwall && ic == nc) return SabotHalfShare(axc, nc - 1, true) * Mpre[o - stc];
     return SabotFaceMass(axc, ic, Mpre[o - stc], Mpre[o]);
   };
   /* positions of the c-face values along d, and the width of their control volumes */
@@ -398,11 +398,11 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
     if (c == d) {
       if (dwall && id == 0) h = MF[o];
       else if (dwall && id == nd + 1) h = MF[o - std_];
-      else if (cvm) h = axc.whi[id - 1 + g] * MF[o - stc] + axc.wlo[id - 1 + g] * MF[o];
+      else if (cvm) h = SabotHalfShare(axc, id - 1, true) * MF[o - stc] + SabotHalfShare(axc, id - 1, false) * MF[o];
       else h = 0.5 * (MF[o - stc] + MF[o]);
     } else {
-      if (cwall && ic == 0) h = (cvm ? axc.wlo[g] : 0.5) * MF[o];
-      else if (cwall && ic == nc) h = (cvm ? axc.whi[nc - 1 + g] : 0.5) * MF[o - stc];
+      if (cwall && ic == 0) h = SabotHalfShare(axc, 0, false) * MF[o];
+      else if (cwall && ic == nc) h = SabotHalfShare(axc, nc - 1, true) * MF[o - stc];
       else h = SabotFaceMass(axc, ic, MF[o - stc], MF[o]);
     }
     H[o] = h;

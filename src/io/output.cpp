@@ -426,8 +426,8 @@ PetscErrorCode SabotGlobalSums(Sabot s, PetscReal *mass, PetscReal mom[3], Petsc
     SabotForBox(b, l, h, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
       const PetscInt I[3] = {i, j, k};
       PetscReal      mc;
-      if (wall && I[c] == 0) mc = (ax.cv_measure ? ax.wlo[SABOT_GHOST] : 0.5) * M[o];
-      else if (wall && I[c] == ax.n) mc = (ax.cv_measure ? ax.whi[ax.n - 1 + SABOT_GHOST] : 0.5) * M[o - b.st[c]];
+      if (wall && I[c] == 0) mc = SabotHalfShare(ax, 0, false) * M[o];
+      else if (wall && I[c] == ax.n) mc = SabotHalfShare(ax, ax.n - 1, true) * M[o - b.st[c]];
       else mc = SabotFaceMass(ax, I[c], M[o - b.st[c]], M[o]);
       loc[1 + c] += mc * u[o];
       loc[4] += 0.5 * mc * u[o] * u[o];

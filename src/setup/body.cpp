@@ -493,7 +493,7 @@ PetscErrorCode SabotInitialize(Sabot s)
         });
         const PetscReal v = dH > 0 ? nH / dH : nF / dF;
         PetscReal M = dF / wF * ax.cm[ic + g]; /* proportional to the cell's mass */
-        if (ax.cv_measure) M *= side ? ax.wlo[ic + g] : ax.whi[ic + g]; /* its half's share (SabotFaceMass) */
+        if (ax.cv_measure) M *= SabotHalfShare(ax, ic, side == 0); /* its half's share (SabotFaceMass) */
         num += M * v;
         den += M;
       }
