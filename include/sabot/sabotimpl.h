@@ -236,6 +236,8 @@ struct _p_Sabot {
   SabotQLimiter    q_limiter = SABOT_QLIMITER_NONE;
   PetscBool        cv_measure = PETSC_FALSE; /* radial face control volumes from the half cells' measures (see SabotFaceMass) */
   PetscBool        swept_area = PETSC_FALSE; /* radial faces' force and flux area: the mean area over the step's motion (see lagrange.cpp); default on in 1D cylindrical and spherical */
+  PetscBool        remap_symmetric = PETSC_FALSE; /* the remap is the mean over every sweep order (remap_symmetric.cpp) */
+  std::vector<Vec> sym_save;            /* its copy of the remapped fields before the remap */
   PetscBool        q_tensor = PETSC_FALSE; /* viscosity without a hoop component on the radial axis (see lagrange.cpp) */
   PetscBool         normal_share  = PETSC_FALSE; /* the normal and hoop deviatoric forces of a face scaled by its strength-bearing share, as the shear (stress.cpp) */
   SabotShearCorners shear_corners = SABOT_SHEAR_CORNERS_VOLUME; /* corner weights of the shear forces and rates (stress.cpp) */
@@ -333,6 +335,9 @@ PETSC_INTERN PetscErrorCode SabotInitialize(Sabot);
 PETSC_INTERN PetscErrorCode SabotComputeTimeStep(Sabot);
 PETSC_INTERN PetscErrorCode SabotLagrangeStep(Sabot);
 PETSC_INTERN PetscErrorCode SabotRemap(Sabot);
+PETSC_INTERN PetscErrorCode SabotRemapSweeps(Sabot, const PetscInt order[]);
+PETSC_INTERN PetscErrorCode SabotRemapSymmetric(Sabot);
+PETSC_INTERN PetscErrorCode SabotRemapSymmetricDestroy(Sabot);
 /* hydro/stress.cpp and material/constitutive.cpp */
 PETSC_INTERN PetscErrorCode SabotStressForces(Sabot, PetscScalar *const u[], const PetscScalar *M, PetscReal dt);
 PETSC_INTERN PetscErrorCode SabotStrainRates(Sabot, PetscReal alpha);

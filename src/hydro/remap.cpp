@@ -508,18 +508,14 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode SabotRemap(Sabot s)
+/* One remap: the sweeps in the given order of directions. */
+PetscErrorCode SabotRemapSweeps(Sabot s, const PetscInt order[])
 {
   const PetscInt dim = s->dim, nm = (PetscInt)s->mat.size();
   PetscBool      remaining[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
-  PetscInt       order[3];
 
   PetscFunctionBegin;
-  PetscCall(PetscLogEventBegin(SABOT_Remap, 0, 0, 0, 0));
-  for (PetscInt e = 0; e < dim; e++) {
-    order[e]     = (s->step % 2 == 0) ? e : dim - 1 - e;
-    remaining[e] = PETSC_TRUE;
-  }
+  for (PetscInt e = 0; e < dim; e++) remaining[e] = PETSC_TRUE;
   for (PetscInt sweep = 0; sweep < dim; sweep++) {
     const PetscInt d = order[sweep];
     PetscCall(RemapMaterials(s, d, remaining));
@@ -558,6 +554,23 @@ PetscErrorCode SabotRemap(Sabot s)
     PetscCall(VecRestoreArray(s->f.work[W_KE + 1], &dE));
     PetscCall(SabotGhostState(s));
     for (PetscInt c = 0; c < dim; c++) PetscCall(SabotGhostVelocity(s, c));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The remap of a step: the sweep order alternates (x y z on even steps, z y x on odd ones), or with
+   -sabot_remap_symmetric the mean over every order (remap_symmetric.cpp). */
+PetscErrorCode SabotRemap(Sabot s)
+{
+  const PetscInt dim = s->dim;
+  PetscInt       order[3];
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(SABOT_Remap, 0, 0, 0, 0));
+  if (s->remap_symmetric && dim > 1) PetscCall(SabotRemapSymmetric(s));
+  else {
+    for (PetscInt e = 0; e < dim; e++) order[e] = (s->step % 2 == 0) ? e : dim - 1 - e;
+    PetscCall(SabotRemapSweeps(s, order));
   }
   PetscCall(PetscLogEventEnd(SABOT_Remap, 0, 0, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);

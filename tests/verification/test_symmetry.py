@@ -30,12 +30,26 @@ rho(x,y) - rho(y,x) at t = 0.4 s on 40^2 and 80^2 grids must fall by a factor >=
 error of a first-order-accurate-at-shocks solution falls like h, i.e. a factor ~2; a transposition
 bug, e.g. a wrong cell width or stride in one direction, does not fall). The values are printed.
 In 3D the axis permutations are likewise only measured (printed), at the same level.
+
+3. With -sabot_remap_symmetric each step's remap is the mean over every sweep order (2 in 2D, 6 in
+3D), each from the same Lagrangian state, so the scheme is invariant under every exchange of axes
+and the transposition symmetry must hold to round-off as the mirrors do. Problems: the gas blast
+above (2D and 3D, all exchanges of axes), the blast with a second material in a sphere on the
+diagonal (mixed cells: Youngs' interfaces and the per-material means), and an OFHC copper sphere
+(Johnson-Cook strength) imploding into void at 200 m/s (the deviatoric stress, eqps and void).
+Bounds: 1e-12 for the gases, as the mirrors. The copper implosion amplifies round-off (its mirror
+symmetry is 5e-13 in 2D and 4e-12 in 3D with the option, 1.2e-8 in 3D without): 1e-9; without the
+option its splitting error grows there to O(1) (0.6 of max rho in 2D), which is printed. Mass to
+1e-12 and total energy to 1e-12 relative (the kinetic energy the mean velocity loses goes to the
+internal energy; in the copper runs, whose remap loses the kinetic energy of the cells a sweep
+empties with either order, with -sabot_ke_fix_emptied), and the 2D two-material run bitwise the same
+on 1 and 3 ranks.
 """
 import time
 
 import numpy as np
 
-from sabot_run import Checks, run
+from sabot_run import Checks, differing_fields, run
 
 T0 = time.time()
 C = Checks()
@@ -111,6 +125,95 @@ pxz = rel(np.transpose(r, (2, 1, 0)), r, rs)
 print(f"  (info) 3D axis-exchange asymmetry of rho: x<->y {pxy:.3e}, y<->z {pyz:.3e}, x<->z {pxz:.3e}")
 vxy = rel(np.transpose(v[1], (0, 2, 1)), v[0], vs)
 print(f"  (info) 3D vx(x,y,z) vs vy(y,x,z): {vxy:.3e}")
+
+# 3. -sabot_remap_symmetric: the mean over every sweep order
+SYM = ["-sabot_remap_symmetric"]
+
+
+def exchanges(d, dim):
+    """Largest relative change of rho and of the velocity field under each exchange of two axes."""
+    r = d.fields["density"]
+    v = [d.fields[f"v{a}"] for a in "xyz"[:dim]]
+    rs, vs = float(np.abs(r).max()), float(max(np.abs(a).max() for a in v))
+    out = {}
+    if dim == 2:
+        out["x<->y"] = (rel(r.T, r, rs), max(rel(v[1].T, v[0], vs), rel(v[0].T, v[1], vs)))
+        return out
+    for (p, q), perm in {(0, 1): (0, 2, 1), (1, 2): (1, 0, 2), (0, 2): (2, 1, 0)}.items():
+        ev = max(rel(np.transpose(v[q], perm), v[p], vs), rel(np.transpose(v[p], perm), v[q], vs))
+        out[f"{'xyz'[p]}<->{'xyz'[q]}"] = (rel(np.transpose(r, perm), r, rs), ev)
+    return out
+
+
+def drift(d, key):
+    import csv
+    rows = list(csv.DictReader(open(d.history)))
+    a, b = float(rows[0][key]), float(rows[-1][key])
+    return abs(b - a) / abs(a)
+
+
+def conservation(d, ref, label, opts):
+    for key in ("mass", "total"):
+        e, eref = drift(d, key), drift(ref, key)
+        if key == "total" and eref > 1e-12:
+            # with void every remap loses the kinetic energy of the cells a sweep empties (README, Known
+            # defects: 4.9e-10 / 1.2e-9 here with the alternating order, 4.9e-10 / 4.2e-9 with the mean
+            # of the orders); -sabot_ke_fix_emptied gives it to the other cell, and then the mean must
+            # conserve the energy to round-off as well
+            de, _ = run(opts + SYM + ["-sabot_ke_fix_emptied"], name="symmetric-emptied", history=True)
+            e2 = drift(de, key)
+            print(f"  (info) {label}: total energy drift {e:.2e} (alternating order {eref:.2e}), the known leak at emptied cells")
+            C.check(e2 <= 1e-12, f"{label}, -sabot_ke_fix_emptied: total energy drift {e2:.2e} <= 1e-12")
+        else:
+            C.check(e <= 1e-12, f"{label}: {key} drift {e:.2e} <= 1e-12 (alternating order {eref:.2e})")
+
+
+def two_material(dim, n, steps):
+    c = "0.6,0.6,0.6" if dim == 3 else "0.6,0.6,0"
+    o = problem(dim, n, steps)
+    o[o.index("-sabot_materials") + 1] = "gas,heavy"
+    o[o.index("-sabot_bodies") + 1] = "bg,hot,blob"
+    return o + ["-heavy_eos_type", "ideal_gas", "-heavy_eos_gamma", "1.67", "-blob_shape", "sphere", "-blob_center", c,
+                "-blob_radius", "0.25", "-blob_material", "heavy", "-blob_density", "5", "-blob_pressure", "1"]
+
+
+def copper(dim, n, steps):
+    o = ["-sabot_dim", str(dim), "-sabot_max_steps", str(steps), "-sabot_max_time", "1"]
+    for a in "xyz"[:dim]:
+        o += [f"-da_grid_{a}", str(n), f"-sabot_{a}min", "-0.008", f"-sabot_{a}max", "0.008",
+              f"-sabot_bc_{a}lo", "reflect", f"-sabot_bc_{a}hi", "reflect"]
+    return o + ["-sabot_materials", "cu", "-prefix_push", "cu_", "-options_file", "options/materials/copper_ofhc_jc.opts",
+                "-prefix_pop", "-sabot_bodies", "ball", "-ball_shape", "sphere", "-ball_center", "0,0,0",
+                "-ball_radius", "0.005", "-ball_material", "cu", "-ball_radial_velocity", "-200"]
+
+
+for label, opts, dim, tol in (("gas blast 2D 40^2, 100 steps", problem(2, 40, 100), 2, 1e-12),
+                              ("gas blast 3D 16^3, 60 steps", problem(3, 16, 60), 3, 1e-12),
+                              ("two gases 2D 40^2, 100 steps", two_material(2, 40, 100), 2, 1e-12),
+                              ("two gases 3D 16^3, 60 steps", two_material(3, 16, 60), 3, 1e-12),
+                              ("copper implosion 2D 40^2, 150 steps", copper(2, 40, 150), 2, 1e-9),
+                              ("copper implosion 3D 16^3, 60 steps", copper(3, 16, 60), 3, 1e-9)):
+    t0 = time.time()
+    d, _ = run(opts + SYM, name="symmetric", history=True)
+    t1 = time.time()
+    ref, _ = run(opts, name="alternating", history=True)
+    t2 = time.time()
+    ex, exref = exchanges(d, dim), exchanges(ref, dim)
+    C.check(min(max(a, b) for a, b in exref.values()) > 1e-5,
+            f"{label}: the alternating order breaks the exchange symmetry by more than round-off "
+            f"(smallest {min(max(a, b) for a, b in exref.values()):.2e} > 1e-5), so the option is seen to act")
+    for k, (er, ev) in ex.items():
+        C.check(max(er, ev) <= tol, f"{label}, -sabot_remap_symmetric: rho and velocity under {k}: {er:.2e}, {ev:.2e} <= {tol:g} "
+                f"(alternating order: {exref[k][0]:.2e}, {exref[k][1]:.2e})")
+    conservation(d, ref, f"{label}, -sabot_remap_symmetric", opts)
+    if "eqps_cu" in d.fields:
+        C.check(d.fields["eqps_cu"].max() > 0.1, f"{label}: the copper yields (max eqps {d.fields['eqps_cu'].max():.3f})")
+    print(f"  (info) {label}: {d.step} steps in {t1 - t0:.2f} s with -sabot_remap_symmetric, {ref.step} in {t2 - t1:.2f} s without")
+
+d1, _ = run(two_material(2, 40, 100) + SYM, name="sym-n1")
+d3, _ = run(two_material(2, 40, 100) + SYM, nranks=3, name="sym-n3")
+bad = differing_fields(d1, d3)
+C.check(not bad, f"two gases 2D, -sabot_remap_symmetric: final fields bitwise equal on 1 and 3 ranks (differing: {bad or 'none'})")
 
 print(f"runtime {time.time() - T0:.1f} s")
 C.finish()
