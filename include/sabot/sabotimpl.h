@@ -238,6 +238,8 @@ struct _p_Sabot {
   PetscBool        swept_area = PETSC_FALSE; /* radial faces' force and flux area: the mean area over the step's motion (see lagrange.cpp); default on in 1D cylindrical and spherical */
   PetscBool        remap_symmetric = PETSC_FALSE; /* the remap is the mean over every sweep order (remap_symmetric.cpp) */
   std::vector<Vec> sym_save;            /* its copy of the remapped fields before the remap */
+  PetscReal        heat_flux = 0; /* Noh's artificial heat flux coefficient c_h (lagrange.cpp); 0: none */
+  std::vector<PetscScalar> heat_in; /* its scratch: each cell's heat in the step, J */
   PetscBool        q_tensor = PETSC_FALSE; /* viscosity without a hoop component on the radial axis (see lagrange.cpp) */
   PetscBool         normal_share  = PETSC_FALSE; /* the normal and hoop deviatoric forces of a face scaled by its strength-bearing share, as the shear (stress.cpp) */
   SabotShearCorners shear_corners = SABOT_SHEAR_CORNERS_VOLUME; /* corner weights of the shear forces and rates (stress.cpp) */

@@ -129,6 +129,10 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(SABOT_Lagrange, 0, 0, 0, 0));
+  if (s->heat_flux > 0) { /* the conduction reads the neighbours' energy and sound speed (the stress update heats the owned cells only) */
+    for (PetscInt m = 0; m < nm; m++) PetscCall(SabotGhostCell(s, s->f.sie[m]));
+    PetscCall(SabotGhostCell(s, s->f.cs));
+  }
   for (PetscInt d = 0; d < dim; d++) PetscCall(VecCopy(s->f.u[d], s->f.u0[d]));
   SabotOwnedRange(b, lo, hi);
   SabotGhostedRange(b, glo, ghi);
@@ -351,6 +355,42 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
   PetscCall(SabotStrainRates(s, 1.0));
   PetscCall(SabotSlideHeat(s, dt));
 
+  /* -sabot_heat_flux c_h: Noh's (1987, J. Comput. Phys. 72, 78, section 6) artificial heat flux. Across
+     a d-face between two cells of one material, both full, where either cell is in compression along d
+     (q_d > 0), the heat H = c_h rho (c + |du|) (e_L - e_R) A dt flows from the hotter cell, rho, c the
+     two cells' means and |du| the larger compression of the two: a conduction kappa grad e with
+     kappa = c_h rho (c + |du|) dx, which spreads the excess entropy a q leaves where a shock forms or
+     meets a wall or an axis ("wall heating"). From the start-of-step state, so a face's heat is the
+     same on both ranks; it moves energy between cells and conserves the total. Explicitly stable for
+     c_h (c + |du|) dt / dx < 1/(2 dim), i.e. c_h <= 0.25 at the CFL numbers used here. */
+  std::vector<PetscScalar> &Qin = s->heat_in;
+  if (s->heat_flux > 0) {
+    const PetscScalar *cs;
+    const PetscReal    ch = s->heat_flux;
+    Qin.assign(b.n, 0.0);
+    PetscCall(VecGetArrayRead(s->f.cs, &cs));
+    for (PetscInt d = 0; d < dim; d++) {
+      const PetscInt  st = b.st[d], n = s->axis[d].n;
+      const PetscBool wall = (PetscBool)(s->axis[d].bc[0] != SABOT_BC_PERIODIC);
+      PetscInt        fhi[3] = {hi[0], hi[1], hi[2]};
+      fhi[d] += 1; /* the owned cells' low faces and the last one's high face */
+      SabotForBox(b, lo, fhi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
+        const PetscInt I[3] = {i, j, k}, L = o - st;
+        if (wall && (I[d] == 0 || I[d] == n)) return; /* no heat through the domain's boundary */
+        if (!(q[d][o] > 0 || q[d][L] > 0)) return;
+        PetscInt mm = -1;
+        for (PetscInt m = 0; m < nm; m++)
+          if (vf[m][o] == 1 && vf[m][L] == 1) mm = m;
+        if (mm < 0) return;
+        const PetscReal du = PetscMax(0.0, PetscMax(u0[d][o] - u0[d][o + st], u0[d][L] - u0[d][o]));
+        const PetscReal H  = dt * A[d][o] * ch * 0.5 * (rho[mm][o] + rho[mm][L]) * (0.5 * (cs[o] + cs[L]) + du) * (sie[mm][L] - sie[mm][o]);
+        Qin[o] += H;
+        Qin[L] -= H;
+      });
+    }
+    PetscCall(VecRestoreArrayRead(s->f.cs, &cs));
+  }
+
   /* 4. energy, volume fraction and density of each material from its share of the volume change */
   {
     std::vector<const PetscScalar *> sh(nm);
@@ -383,6 +423,7 @@ PetscErrorCode SabotLagrangeStep(Sabot s)
           }
           dp_work -= pm[m][o] * sh[m][o] * dv[d][o];
         }
+        if (s->heat_flux > 0 && vf[m][o] == 1) de += Qin[o]; /* -sabot_heat_flux: the cell is full of m */
         sie[m][o] += de / Mm;
         s->hist.ledger[SABOT_LEDGER_N * m + SABOT_LEDGER_VISCOUS] += dq_heat;
         s->hist.ledger[SABOT_LEDGER_N * m + SABOT_LEDGER_PRESSURE] += dp_work;

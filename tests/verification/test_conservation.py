@@ -37,6 +37,9 @@ Problems (ideal gas gamma = 1.4, background rho = 1, p = 1 at rest unless stated
    relative, for the same reasons as in 1: each form's force on a face is the transpose of its
    work, so the Lagrangian step keeps kinetic + internal energy exactly. The two runs must differ
    (the option must do something): the final internal energies by more than 1e-9 relative.
+5. The closed boxes of 1 and 4 with Noh's artificial heat flux (-sabot_heat_flux 0.2): mass 1e-12,
+   energy 1e-10, the ledger as below (the conduction takes from one cell the heat it gives the
+   other), and a final internal energy that differs from the run without by more than 1e-9.
 In the closed boxes (1 and 4) the history's energy ledger must also account for the internal
 energy's change: pressure work + viscous heat + remap heat (+ deviatoric work, friction heat and
 inflow energy, zero here) equal to internal(t) - internal(0), to 1e-10 of the total energy.
@@ -183,6 +186,18 @@ for qt in ("1", "0"):
 de = abs(hq["1"]["internal"][-1] - hq["0"]["internal"][-1]) / hq["0"]["internal"][-1]
 C.check(de > 1e-9, f"closed r-z box: the two viscosity forms give different final internal energies "
         f"(relative difference {de:.3e} > 1e-9)")
+
+# 5. Noh's artificial heat flux (-sabot_heat_flux): it moves internal energy between cells, so the
+# closed boxes (planar and r-z) keep mass and energy as before, the ledger still accounts for the
+# internal energy (the conduction adds and takes the same heat), and the run differs from one without
+for label, opts in (("closed box", box2d("reflect")), ("closed r-z box", box_rz())):
+    d, h = history(opts + ["-sabot_heat_flux", "0.2"], f"heat-{label.split()[1]}", 300)
+    dm, dE, lr = rel_drift(h, "mass"), rel_drift(h, "total"), ledger_rel(h)
+    C.check(dm <= 1e-12 and dE <= 1e-10, f"{label}, -sabot_heat_flux 0.2: mass drift {dm:.3e} <= 1e-12, energy drift {dE:.3e} <= 1e-10")
+    C.check(lr <= 1e-10, f"{label}, -sabot_heat_flux 0.2: the ledger accounts for the internal energy to {lr:.3e} <= 1e-10")
+    _, hn = history(opts, f"noheat-{label.split()[1]}", 300)
+    de = abs(h["internal"][-1] - hn["internal"][-1]) / hn["internal"][-1]
+    C.check(de > 1e-9, f"{label}: the heat flux changes the run (final internal energy {de:.3e} relative > 1e-9)")
 
 print(f"runtime {time.time() - T0:.1f} s")
 C.finish()

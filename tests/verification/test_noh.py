@@ -7,7 +7,7 @@ centre, reflecting symmetry planes through the centre, outflow at the far sides,
 Exact (tests/exact/noh.py): a shock at R = (gamma-1)/2 t = 0.2; behind it gas at rest with
 rho = 4^j (4, 16, 64 for j = 1, 2, 3), e = 1/2; ahead of it rho = (1 + t/r)^(j-1) (4^(j-1) at R).
 
-Also (below): 1D cylindrical and spherical runs with both forms of the viscosity on the radial axis
+Also (below): Noh's artificial heat flux (-sabot_heat_flux) on the 3D and r-z leads; 1D cylindrical and spherical runs with both forms of the viscosity on the radial axis
 (-sabot_q_tensor), the r-z case with the tensor form, and the Cartesian cylindrical case with
 Christensen's limiter (-sabot_q_limiter christensen), each against the default; and the order of
 accuracy of the smooth convergent inflow ahead of the 1D shocks, with and without -sabot_swept_area.
@@ -278,5 +278,38 @@ C.check(e_t <= 0.8 * e_s, f"spherical r-z 100^2: plateau deficit with -sabot_q_t
 
 # ---- spherical, 3D octant, 40^3 --------------------------------------------------------------
 case("spherical 3D 40^3", "noh_spherical_3d", 40, 3, 3, 0.70, coarse=20)
+
+# ---- Noh's artificial heat flux (-sabot_heat_flux) --------------------------------------------
+# The shock leads most along the grid lines through the centre: the 3D x axis (a row between two
+# symmetry planes) and the r-z z axis. There the start-up leaves hot, light gas (the x-axis row's
+# plateau is about 34 at 40^3, the diagonal's 48), and mass conservation pushes the shock out. Noh's
+# heat flux conducts that excess heat into the neighbours where the gas is compressed. Measured when
+# this was written (c_h = 0.2): 3D 40^3 with Christensen's limiter, x axis +1.48 -> +1.16 cells (face
+# diagonal +0.57 -> +0.56, body diagonal +0.63 -> +0.65); r-z 100^2 with the tensor q and the limiter,
+# r axis / z axis / diagonal +0.98 / +1.34 / +0.86 (without the heat flux +1.16 / +1.60 / +1.14).
+# Bounds: the 3D x-axis lead at most 0.85 of the run's without; in r-z the r axis and the diagonal
+# within the issue's one cell, the z axis (the axis column, README "Known defects") printed.
+def leads(d, j):
+    dx = d.x[1] - d.x[0]
+    return {name: (shock_position(r, rho, j)[0] - R_EXACT) / dx for name, (r, rho) in lineouts(d).items()}
+
+
+lim = ["-sabot_q_limiter", "christensen"]
+l3 = leads(solve("noh_spherical_3d", 40, 3, lim), 3)
+l3h = leads(solve("noh_spherical_3d", 40, 3, lim + ["-sabot_heat_flux", "0.2"]), 3)
+print("# 3D 40^3 leads (cells), limiter / limiter + heat flux 0.2: " +
+      ", ".join(f"{k} {l3[k]:+.2f} / {l3h[k]:+.2f}" for k in l3))
+C.check(l3h["x axis"] <= 0.85 * l3["x axis"], f"spherical 3D 40^3 (-sabot_q_limiter christensen): x-axis lead with "
+        f"-sabot_heat_flux 0.2 {l3h['x axis']:+.2f} cells <= 0.85 x without {l3['x axis']:+.2f}")
+lrz = leads(solve("noh_spherical_rz", 100, 2, ["-sabot_q_tensor"] + lim + ["-sabot_heat_flux", "0.2"]), 3)
+print("# r-z 100^2 leads with -sabot_q_tensor, the limiter and -sabot_heat_flux 0.2: " + ", ".join(f"{k} {v:+.2f}" for k, v in lrz.items()))
+for k in ("x axis (y=0 row)", "diagonal"):
+    C.check(abs(lrz[k]) <= 1.0, f"spherical r-z 100^2 (tensor q, limiter, heat flux 0.2), {k}: shock {lrz[k]:+.2f} cells, |.| <= 1")
+# the heat flux reads the neighbours' energies and sound speeds: the same on 3 ranks, bitwise
+h1 = solve("noh_spherical_3d", 20, 3, ["-sabot_heat_flux", "0.2"])
+h3, _ = run(opts_file("options/problems/noh_spherical_3d.opts") + ["-da_grid_x", "20", "-da_grid_y", "20", "-da_grid_z", "20",
+                                                                 "-sabot_heat_flux", "0.2"], nranks=3, name="noh3d-heat")
+diff = differing_fields(h1, h3)
+C.check(not diff, f"spherical 3D 20^3, -sabot_heat_flux 0.2: 3 ranks bitwise equal to 1 rank (differing: {diff or 'none'})")
 
 C.finish()
