@@ -312,6 +312,16 @@ static inline PetscReal SabotFaceMass(const SabotAxis &ax, PetscInt i, PetscReal
   if (!ax.cv_measure) return 0.5 * (ML + MR);
   return SabotHalfShare(ax, i - 1, true) * ML + SabotHalfShare(ax, i, false) * MR;
 }
+/* The same with the domain's ends: a boundary face of a non-periodic axis owns its inner half cell.
+   X holds one value per cell (masses, or mass fluxes to be shared the same way); o is the slot of
+   face ic (its upper cell), st the axis's stride. */
+static inline PetscReal SabotControlVolumeMass(const SabotAxis &ax, PetscInt ic, const PetscScalar *X, PetscInt o, PetscInt st)
+{
+  const PetscBool wall = (PetscBool)(ax.bc[0] != SABOT_BC_PERIODIC);
+  if (wall && ic == 0) return SabotHalfShare(ax, 0, false) * X[o];
+  if (wall && ic == ax.n) return SabotHalfShare(ax, ax.n - 1, true) * X[o - st];
+  return SabotFaceMass(ax, ic, X[o - st], X[o]);
+}
 PETSC_INTERN PetscErrorCode SabotGradedFaces(PetscInt n, PetscReal lo, PetscReal hi, PetscReal a, PetscReal b, PetscReal growth, PetscReal *xf);
 /* bc/boundary.cpp */
 PETSC_INTERN PetscErrorCode SabotGhostScatterCreate(DM, SabotGhostScatter *);
@@ -337,7 +347,11 @@ PETSC_INTERN PetscErrorCode SabotInitialize(Sabot);
 PETSC_INTERN PetscErrorCode SabotComputeTimeStep(Sabot);
 PETSC_INTERN PetscErrorCode SabotLagrangeStep(Sabot);
 PETSC_INTERN PetscErrorCode SabotRemap(Sabot);
+/* The 18 tensor slots the remap carries by the strength-bearing volume: deviator, back stress,
+   stretch (NULL where absent). */
+static inline Vec SabotRemapTensor(Sabot s, PetscInt c) { return c < 6 ? s->f.s[c] : (c < 12 ? s->f.alpha[c - 6] : s->f.stretch[c - 12]); }
 PETSC_INTERN PetscErrorCode SabotRemapSweeps(Sabot, const PetscInt order[]);
+PETSC_INTERN PetscErrorCode SabotRemapHeat(Sabot, const PetscScalar *dE, const PetscBool remaining[3]);
 PETSC_INTERN PetscErrorCode SabotRemapSymmetric(Sabot);
 PETSC_INTERN PetscErrorCode SabotRemapSymmetricDestroy(Sabot);
 /* hydro/stress.cpp and material/constitutive.cpp */

@@ -298,7 +298,7 @@ static PetscErrorCode RemapMaterials(Sabot s, PetscInt d, const PetscBool remain
     auto svol = [&](PetscInt c) { return VSpre[c]; };
     auto shas = [&](PetscInt c) { return VSpre[c] > 0; };
     for (PetscInt c = 0; c < 18; c++) {
-      const Vec tv = c < 6 ? s->f.s[c] : (c < 12 ? s->f.alpha[c - 6] : s->f.stretch[c - 12]);
+      const Vec tv = SabotRemapTensor(s, c);
       if (!tv) continue;
       PetscScalar       *sc;
       const PetscScalar *s0;
@@ -375,11 +375,7 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
 
   /* face control-volume mass from the pre-sweep cell masses; boundary faces own half a cell */
   const PetscBool  cvm = axc.cv_measure;
-  auto cvmass = [&](PetscInt ic, PetscInt o) {
-    if (cwall && ic == 0) return SabotHalfShare(axc, 0, false) * Mpre[o];
-    if (cwall && ic == nc) return SabotHalfShare(axc, nc - 1, true) * Mpre[o - stc];
-    return SabotFaceMass(axc, ic, Mpre[o - stc], Mpre[o]);
-  };
+  auto cvmass = [&](PetscInt ic, PetscInt o) { return SabotControlVolumeMass(axc, ic, Mpre, o, stc); };
   /* positions of the c-face values along d, and the width of their control volumes */
   const PetscReal *pos = (c == d) ? axd.xf.data() + g : axd.xc.data() + g;
   auto cvwidth = [&](PetscInt id) { return (c == d) ? axd.xc[id + g] - axd.xc[id - 1 + g] : axd.dx[id + g]; };
@@ -400,11 +396,7 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
       else if (dwall && id == nd + 1) h = MF[o - std_];
       else if (cvm) h = SabotHalfShare(axc, id - 1, true) * MF[o - stc] + SabotHalfShare(axc, id - 1, false) * MF[o];
       else h = 0.5 * (MF[o - stc] + MF[o]);
-    } else {
-      if (cwall && ic == 0) h = SabotHalfShare(axc, 0, false) * MF[o];
-      else if (cwall && ic == nc) h = SabotHalfShare(axc, nc - 1, true) * MF[o - stc];
-      else h = SabotFaceMass(axc, ic, MF[o - stc], MF[o]);
-    }
+    } else h = SabotControlVolumeMass(axc, ic, MF, o, stc);
     H[o] = h;
     if (h == 0) {
       HU[o] = HK[o] = 0;
@@ -508,10 +500,46 @@ static PetscErrorCode RemapMomentum(Sabot s, PetscInt d, PetscInt c, PetscScalar
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The kinetic-energy fix's heat dE (J per cell, owned cells) to the cells' materials: the same
+   specific energy to every material of the cell (a mass-weighted share), booked in the ledger. The
+   cell's volume is V plus the dV of the directions still to sweep (remaining). */
+PetscErrorCode SabotRemapHeat(Sabot s, const PetscScalar *dE, const PetscBool remaining[3])
+{
+  const SabotBox    &b = s->box;
+  const PetscInt     dim = s->dim, nm = (PetscInt)s->mat.size();
+  PetscInt           lo[3], hi[3];
+  const PetscScalar *V, *dv[3];
+  SabotMatState      ms;
+  auto              &vf = ms.vf, &rho = ms.rho, &sie = ms.sie;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArrayRead(s->f.vol, &V));
+  for (PetscInt e = 0; e < dim; e++) PetscCall(VecGetArrayRead(s->f.dv[e], &dv[e]));
+  PetscCall(SabotMatStateGet(s, &ms));
+  SabotOwnedRange(b, lo, hi);
+  SabotForBox(b, lo, hi, [&](PetscInt, PetscInt, PetscInt, PetscInt o) {
+    PetscReal vol = V[o], M = 0;
+    for (PetscInt e = 0; e < dim; e++)
+      if (remaining[e]) vol += dv[e][o];
+    for (PetscInt m = 0; m < nm; m++) M += vf[m][o] * rho[m][o];
+    M *= vol;
+    if (M > 0)
+      for (PetscInt m = 0; m < nm; m++)
+        if (rho[m][o] > 0) {
+          sie[m][o] += dE[o] / M;
+          s->hist.ledger[SABOT_LEDGER_N * m + SABOT_LEDGER_REMAP] += dE[o] * vf[m][o] * rho[m][o] * vol / M;
+        }
+  });
+  PetscCall(VecRestoreArrayRead(s->f.vol, &V));
+  for (PetscInt e = 0; e < dim; e++) PetscCall(VecRestoreArrayRead(s->f.dv[e], &dv[e]));
+  PetscCall(SabotMatStateRestore(s, &ms));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* One remap: the sweeps in the given order of directions. */
 PetscErrorCode SabotRemapSweeps(Sabot s, const PetscInt order[])
 {
-  const PetscInt dim = s->dim, nm = (PetscInt)s->mat.size();
+  const PetscInt dim = s->dim;
   PetscBool      remaining[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
 
   PetscFunctionBegin;
@@ -524,33 +552,7 @@ PetscErrorCode SabotRemapSweeps(Sabot s, const PetscInt order[])
     PetscCall(VecSet(s->f.work[W_KE + 1], 0.0));
     PetscCall(VecGetArray(s->f.work[W_KE + 1], &dE));
     for (PetscInt c = 0; c < dim; c++) PetscCall(RemapMomentum(s, d, c, dE));
-    if (s->ke_fix) { /* the same specific energy to every material of the cell (mass-weighted share) */
-      const SabotBox &b = s->box;
-      PetscInt        lo[3], hi[3];
-      const PetscScalar *V, *dv[3];
-      SabotMatState ms;
-      auto         &vf = ms.vf, &rho = ms.rho, &sie = ms.sie;
-      PetscCall(VecGetArrayRead(s->f.vol, &V));
-      for (PetscInt e = 0; e < dim; e++) PetscCall(VecGetArrayRead(s->f.dv[e], &dv[e]));
-      PetscCall(SabotMatStateGet(s, &ms));
-      SabotOwnedRange(b, lo, hi);
-      SabotForBox(b, lo, hi, [&](PetscInt, PetscInt, PetscInt, PetscInt o) {
-        PetscReal vol = V[o], M = 0;
-        for (PetscInt e = 0; e < dim; e++)
-          if (remaining[e]) vol += dv[e][o];
-        for (PetscInt m = 0; m < nm; m++) M += vf[m][o] * rho[m][o];
-        M *= vol;
-        if (M > 0)
-          for (PetscInt m = 0; m < nm; m++)
-            if (rho[m][o] > 0) {
-              sie[m][o] += dE[o] / M;
-              s->hist.ledger[SABOT_LEDGER_N * m + SABOT_LEDGER_REMAP] += dE[o] * vf[m][o] * rho[m][o] * vol / M;
-            }
-      });
-      PetscCall(VecRestoreArrayRead(s->f.vol, &V));
-      for (PetscInt e = 0; e < dim; e++) PetscCall(VecRestoreArrayRead(s->f.dv[e], &dv[e]));
-      PetscCall(SabotMatStateRestore(s, &ms));
-    }
+    if (s->ke_fix) PetscCall(SabotRemapHeat(s, dE, remaining));
     PetscCall(VecRestoreArray(s->f.work[W_KE + 1], &dE));
     PetscCall(SabotGhostState(s));
     for (PetscInt c = 0; c < dim; c++) PetscCall(SabotGhostVelocity(s, c));

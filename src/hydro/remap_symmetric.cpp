@@ -18,35 +18,6 @@
 
 #include <algorithm>
 
-/* The fields the remap changes, in a fixed order. */
-static std::vector<Vec> RemapFields(Sabot s)
-{
-  std::vector<Vec> f;
-  for (size_t m = 0; m < s->mat.size(); m++) {
-    f.push_back(s->f.vf[m]);
-    f.push_back(s->f.rho[m]);
-    f.push_back(s->f.sie[m]);
-    if (s->strength)
-      for (Vec q : {s->f.eqps[m], s->f.dmg[m], s->f.bulk[m]})
-        if (q) f.push_back(q);
-  }
-  for (PetscInt c = 0; c < s->dim; c++) f.push_back(s->f.u[c]);
-  if (s->strength)
-    for (PetscInt c = 0; c < 18; c++) {
-      const Vec t = c < 6 ? s->f.s[c] : (c < 12 ? s->f.alpha[c - 6] : s->f.stretch[c - 12]);
-      if (t) f.push_back(t);
-    }
-  return f;
-}
-
-PetscErrorCode SabotRemapSymmetricDestroy(Sabot s)
-{
-  PetscFunctionBegin;
-  for (Vec &v : s->sym_save) PetscCall(VecDestroy(&v));
-  s->sym_save.clear();
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The mass-carried state variables of material m (eqps, damage, bulking), those present. */
 static std::vector<Vec> MassCarried(Sabot s, size_t m)
 {
@@ -57,8 +28,28 @@ static std::vector<Vec> MassCarried(Sabot s, size_t m)
   return q;
 }
 
-/* The 18 tensor slots the remap carries by the strength-bearing volume (NULL where absent). */
-static Vec TensorField(Sabot s, PetscInt c) { return c < 6 ? s->f.s[c] : (c < 12 ? s->f.alpha[c - 6] : s->f.stretch[c - 12]); }
+/* The fields the remap changes, in a fixed order. */
+static std::vector<Vec> RemapFields(Sabot s)
+{
+  std::vector<Vec> f;
+  for (size_t m = 0; m < s->mat.size(); m++) {
+    for (Vec v : {s->f.vf[m], s->f.rho[m], s->f.sie[m]}) f.push_back(v);
+    for (Vec q : MassCarried(s, m)) f.push_back(q);
+  }
+  for (PetscInt c = 0; c < s->dim; c++) f.push_back(s->f.u[c]);
+  if (s->strength)
+    for (PetscInt c = 0; c < 18; c++)
+      if (SabotRemapTensor(s, c)) f.push_back(SabotRemapTensor(s, c));
+  return f;
+}
+
+PetscErrorCode SabotRemapSymmetricDestroy(Sabot s)
+{
+  PetscFunctionBegin;
+  for (Vec &v : s->sym_save) PetscCall(VecDestroy(&v));
+  s->sym_save.clear();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 PetscErrorCode SabotRemapSymmetric(Sabot s)
 {
@@ -94,10 +85,10 @@ PetscErrorCode SabotRemapSymmetric(Sabot s)
       qmat.push_back(m);
     }
   }
-  std::vector<PetscReal>              AS(s->strength ? n : 0, 0.0), AMc(n, 0.0), Mc(n, 0.0);
+  std::vector<PetscReal>              AS(s->strength ? n : 0, 0.0), VS(s->strength ? n : 0), AMc(n, 0.0), Mc(n, 0.0);
   std::vector<std::vector<PetscReal>> AT(18);
   for (PetscInt c = 0; c < 18; c++)
-    if (s->strength && TensorField(s, c)) AT[c].assign(n, 0.0);
+    if (s->strength && SabotRemapTensor(s, c)) AT[c].assign(n, 0.0);
   std::vector<PetscReal> AP[3], AF[3], AK[3], AU[3];
   for (PetscInt c = 0; c < dim; c++) {
     AP[c].assign(n, 0.0);
@@ -109,15 +100,6 @@ PetscErrorCode SabotRemapSymmetric(Sabot s)
   PetscCall(VecGetArrayRead(s->f.vol, &V));
   SabotOwnedRange(b, lo, hi);
   SabotGhostedRange(b, glo, ghi);
-
-  /* a face's control-volume mass from its cells' masses (as RemapMomentum counts it) */
-  auto facemass = [&](PetscInt c, const PetscReal *M, PetscInt ic, PetscInt o) {
-    const SabotAxis &ax = s->axis[c];
-    const PetscBool  wall = (PetscBool)(ax.bc[0] != SABOT_BC_PERIODIC);
-    if (wall && ic == 0) return SabotHalfShare(ax, 0, false) * M[o];
-    if (wall && ic == ax.n) return SabotHalfShare(ax, ax.n - 1, true) * M[o - b.st[c]];
-    return SabotFaceMass(ax, ic, M[o - b.st[c]], M[o]);
-  };
 
   PetscInt order[3] = {0, 1, 2}, norders = 0;
   do {
@@ -156,14 +138,14 @@ PetscErrorCode SabotRemapSymmetric(Sabot s)
       }
     }
     if (s->strength) {
-      std::vector<PetscReal> VS(n, 0.0);
       SabotForBox(b, lo, hi, [&](PetscInt, PetscInt, PetscInt, PetscInt o) {
+        VS[o] = 0;
         for (PetscInt m = 0; m < nm; m++)
           if (s->mat[m].has_strength) VS[o] += ms.vf[m][o];
         AS[o] += VS[o];
       });
       for (PetscInt c = 0; c < 18; c++) {
-        const Vec tv = TensorField(s, c);
+        const Vec tv = SabotRemapTensor(s, c);
         if (!tv) continue;
         const PetscScalar *t;
         PetscCall(VecGetArrayRead(tv, &t));
@@ -179,7 +161,7 @@ PetscErrorCode SabotRemapSymmetric(Sabot s)
       PetscCall(VecGetArrayRead(s->f.u[c], &u));
       SabotForBox(b, lo, fhi, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
         const PetscInt  I[3] = {i, j, k};
-        const PetscReal mf = facemass(c, Mc.data(), I[c], o);
+        const PetscReal mf = SabotControlVolumeMass(s->axis[c], I[c], Mc.data(), o, b.st[c]); /* as RemapMomentum counts it */
         AP[c][o] += mf * u[o];
         AF[c][o] += mf;
         AK[c][o] += 0.5 * mf * u[o] * u[o];
@@ -211,7 +193,7 @@ PetscErrorCode SabotRemapSymmetric(Sabot s)
       }
     }
     for (PetscInt c = 0; c < 18; c++) {
-      const Vec tv = s->strength ? TensorField(s, c) : NULL;
+      const Vec tv = s->strength ? SabotRemapTensor(s, c) : NULL;
       if (!tv) continue;
       PetscScalar *t;
       PetscCall(VecGetArray(tv, &t));
@@ -244,21 +226,13 @@ PetscErrorCode SabotRemapSymmetric(Sabot s)
       PetscCall(SabotApplyVelocityBC(s, c, u));
       PetscCall(VecRestoreArray(s->f.u[c], &u));
     }
-    if (s->ke_fix) /* the same specific energy to every material of the cell, as the remap's fix */
-      SabotForBox(b, lo, hi, [&](PetscInt, PetscInt, PetscInt, PetscInt o) {
-        const PetscReal M = AMc[o];
-        if (!(M > 0) || dE[o] == 0) return;
-        for (PetscInt m = 0; m < nm; m++)
-          if (ms.rho[m][o] > 0) {
-            ms.sie[m][o] += dE[o] / M;
-            dledger[SABOT_LEDGER_N * m + SABOT_LEDGER_REMAP] += norders * dE[o] * ms.vf[m][o] * ms.rho[m][o] * V[o] / M;
-          }
-      });
     PetscCall(SabotMatStateRestore(s, &ms));
+    PetscCall(VecRestoreArrayRead(s->f.vol, &V));
+    for (size_t i = 0; i < ledger0.size(); i++) s->hist.ledger[i] = ledger0[i] + w * dledger[i];
+    s->hist.boundary_work = bw0 + w * dbw;
+    const PetscBool none[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE}; /* every direction swept: the cells' volume is V */
+    if (s->ke_fix) PetscCall(SabotRemapHeat(s, dE.data(), none));
   }
-  PetscCall(VecRestoreArrayRead(s->f.vol, &V));
-  for (size_t i = 0; i < ledger0.size(); i++) s->hist.ledger[i] = ledger0[i] + w * dledger[i];
-  s->hist.boundary_work = bw0 + w * dbw;
   PetscCall(SabotGhostState(s));
   for (PetscInt c = 0; c < dim; c++) PetscCall(SabotGhostVelocity(s, c));
   PetscFunctionReturn(PETSC_SUCCESS);

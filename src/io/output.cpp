@@ -424,11 +424,8 @@ PetscErrorCode SabotGlobalSums(Sabot s, PetscReal *mass, PetscReal mom[3], Petsc
     SabotOwnedRange(b, l, h);
     if (wall && b.xs[c] + b.xm[c] == ax.n) h[c]++;
     SabotForBox(b, l, h, [&](PetscInt i, PetscInt j, PetscInt k, PetscInt o) {
-      const PetscInt I[3] = {i, j, k};
-      PetscReal      mc;
-      if (wall && I[c] == 0) mc = SabotHalfShare(ax, 0, false) * M[o];
-      else if (wall && I[c] == ax.n) mc = SabotHalfShare(ax, ax.n - 1, true) * M[o - b.st[c]];
-      else mc = SabotFaceMass(ax, I[c], M[o - b.st[c]], M[o]);
+      const PetscInt  I[3] = {i, j, k};
+      const PetscReal mc   = SabotControlVolumeMass(ax, I[c], M, o, b.st[c]);
       loc[1 + c] += mc * u[o];
       loc[4] += 0.5 * mc * u[o] * u[o];
     });
